@@ -240,6 +240,7 @@ void writeScanPreview(const std::string& casePath, const std::string& outDir, co
        << "| ramp in / out | " << num(tr, 3) << " s each |\n"
        << "| duration | " << num(T, 3) << " s |\n"
        << "| coverage radius | " << num(pk.coverageRadius.value * d, 4) << " deg |\n"
+       << "| azimuth range | " << num(pk.azMin.value * d, 3) << " .. " << num(pk.azMax.value * d, 3) << " deg |\n"
        << "| elevation range | " << num(pk.elMin.value * d, 3) << " .. " << num(pk.elMax.value * d, 3) << " deg |\n\n"
        << "| peak | value | limit | at t [s] |\n|---|---|---|---|\n";
     auto row = [&](const std::string& name, const Peak& p, double lim, const std::string& unit) {

@@ -200,7 +200,7 @@ namespace {
 
 /// The quantities whose peaks are tracked, in TrajectoryPeaks order.
 enum Quantity { kSkySpeed, kSkyAcc, kSkyJerk, kAzRate, kAzAcc, kAzJerk, kElRate, kElAcc, kElJerk, kElMax, kElMinNeg,
-                kElevationAngle, kCoverage, kQuantities };
+                kElevationAngle, kCoverage, kAzMax, kAzMinNeg, kQuantities };
 
 double quantity(const AxisCommand& c, int q) {
     switch (q) {
@@ -216,6 +216,8 @@ double quantity(const AxisCommand& c, int q) {
         case kElMax: return c.el;
         case kElMinNeg: return -c.el;
         case kElevationAngle: return c.elevationAngle;
+        case kAzMax: return c.az;
+        case kAzMinNeg: return -c.az;
         default: return std::acos(std::clamp(std::cos(c.xel) * std::cos(c.elOffset), -1.0, 1.0));
     }
 }
@@ -259,6 +261,8 @@ TrajectoryPeaks calcPeaks(const Trajectory& traj, double t0, double t1, double s
     p.elMin = {-out[kElMinNeg].value, out[kElMinNeg].time};
     p.elevationAngleMax = out[kElevationAngle];
     p.coverageRadius = out[kCoverage];
+    p.azMax = out[kAzMax];
+    p.azMin = {-out[kAzMinNeg].value, out[kAzMinNeg].time};
     return p;
 }
 

@@ -26,9 +26,10 @@ struct AxisLimits {
     double elMax = units::degToRad(90.0);      ///< highest [rad]
 };
 
-/// PLACEHOLDER values for the reference telescope until the model provides
-/// them: azimuth 4.5 deg/s, 2.0 deg/s^2; elevation 3 deg/s, 1.5 deg/s^2; no
-/// jerk limits; elevation range 0..90 deg.
+/// Generic limits where no model gives them (`scan preview` of a case that
+/// names no model, unit tests): azimuth 4.5 deg/s, 2.0 deg/s^2; elevation
+/// 3 deg/s, 1.5 deg/s^2; no jerk limits; elevation range 0..90 deg. Runs
+/// always use the model's limits (sim::axisLimitsFromModel).
 AxisLimits makePlaceholderAxisLimits();
 
 /// Command at one instant. Offsets are about the scan centre.
@@ -93,6 +94,7 @@ struct TrajectoryPeaks {
     Peak azRate, azAcc, azJerk;
     Peak elRate, elAcc, elJerk;
     Peak elMax, elMin;          ///< highest / lowest axis elevation [rad] (values signed)
+    Peak azMax, azMin;          ///< highest / lowest axis azimuth [rad] (values signed)
     Peak elevationAngleMax;     ///< highest E [rad] (zenith check)
     Peak coverageRadius;        ///< largest great-circle distance from the centre [rad]
 };

@@ -1,8 +1,10 @@
 #include "src/sim/scan_case.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "src/common/error.hpp"
+#include "src/common/units.hpp"
 
 namespace boresight::sim {
 
@@ -35,6 +37,23 @@ ScanCase makeScanCase(const CaseSpec& c, const model::ModelSpec& spec) {
     s.spec = scan::parseScanSpec(*c.scan);
     s.feedforward = s.spec.feedforward;
     s.trajectory = scan::makeTrajectory(s.spec, c.azimuth, c.elevation, axisLimitsFromModel(spec));
+    // The azimuth range of the scan within the azimuth joint's limits (a
+    // continuous joint has none).
+    const model::JointSpec* az = spec.driveJoint("az");
+    if (az && az->hasLimits) {
+        const scan::TrajectoryPeaks p = scan::calcTrajectoryPeaks(*s.trajectory);
+        const double lo = p.azMin.value, hi = p.azMax.value;
+        if (lo < az->lower - 1e-12 || hi > az->upper + 1e-12) {
+            std::ostringstream ss;
+            ss.precision(4);
+            ss << "the scan reaches azimuth " << units::radToDeg(lo < az->lower ? lo : hi) << " deg at t = "
+               << (lo < az->lower ? p.azMin.time : p.azMax.time) << " s, beyond the azimuth joint limits ["
+               << units::radToDeg(az->lower) << ", " << units::radToDeg(az->upper)
+               << "] deg of the model; centre azimuths from " << units::radToDeg(c.azimuth + az->lower - lo) << " to "
+               << units::radToDeg(c.azimuth + az->upper - hi) << " deg keep the scan inside";
+            throw InputError(c.file, "pose.azimuth_deg", ss.str());
+        }
+    }
     return s;
 }
 

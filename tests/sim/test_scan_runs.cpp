@@ -8,6 +8,9 @@
 
 #include "src/common/units.hpp"
 #include "src/sim/run_case.hpp"
+#include "src/common/error.hpp"
+#include "src/sim/scan_case.hpp"
+#include "src/model/parser.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::sim {
@@ -104,6 +107,28 @@ TEST(ScanRuns, AScanAboveTheFeasibleElevationIsRefused) {
     EXPECT_NE(r.err.find("azimuth rate"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("exceeds the limit 4.300 deg/s"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("Highest feasible centre elevation"), std::string::npos) << r.err;
+}
+
+TEST(ScanRuns, AScanBeyondTheAzimuthJointLimitIsRefused) {
+    testing::TempDir dir;
+    auto scanAt = [&](double az) {
+        return dir
+            .write("az.yaml", "name: az\nmodel: " + testing::sourcePath("models/atlast50/atlast50.urdf") +
+                                  "\ntype: scan\npose: {azimuth_deg: " + std::to_string(az) +
+                                  ", elevation_deg: 20}\nscan:\n  pattern: lissajous_daisy\n")
+            .string();
+    };
+    try {
+        makeScanCase(loadCase(scanAt(269.5)), model::loadModelSpec(testing::sourcePath(
+                                                  "models/atlast50/atlast50.urdf")));
+        FAIL() << "a scan through the +270 deg azimuth limit was accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("pose.azimuth_deg"), std::string::npos) << m;
+        EXPECT_NE(m.find("beyond the azimuth joint limits [-270, 270] deg"), std::string::npos) << m;
+    }
+    EXPECT_NO_THROW(makeScanCase(loadCase(scanAt(250)),
+                                 model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"))));
 }
 
 }  // namespace
