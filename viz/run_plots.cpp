@@ -1,48 +1,60 @@
 #include "viz/run_plots.hpp"
 
-#include <cstdio>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "src/sim/run_output.hpp"
 #include "viz/plot.hpp"
 
 namespace boresight::viz {
+namespace {
 
-void writePointingPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath) {
-    const sim::Recording& rec = run.recording;
-    const auto& t = rec.channel("t");
+/// What the plot needs: time, and per axis (XEL, EL) and contribution
+/// (total, control, residual) the channel in rad with its static and dynamic value.
+struct Trace {
+    std::vector<double> t;
+    std::array<std::array<std::vector<double>, 3>, 2> v;
+    std::array<std::array<double, 3>, 2> staticRad{}, dynamicRad{};
+    double statsStart = 0;
+};
+
+constexpr const char* kChannels[2][3] = {{"pe_xel", "ctrl_xel", "res_xel"}, {"pe_el", "ctrl_el", "res_el"}};
+
+void plotTrace(const Trace& tr, const std::string& title, const std::string& basePath) {
     Figure fig;
     fig.title = title;
-    struct Axis {
-        const char* name;
-        const char* total;
-        const char* ctrl;
-        const char* res;
-        const sim::SeriesStats *st, *sc, *sr;
-    };
-    const Axis axes[2] = {{"XEL", "pe_xel", "ctrl_xel", "res_xel", &run.total.xel, &run.control.xel, &run.residual.xel},
-                          {"EL", "pe_el", "ctrl_el", "res_el", &run.total.el, &run.control.el, &run.residual.el}};
-    for (const Axis& a : axes) {
+    const char* axisName[2] = {"XEL", "EL"};
+    const char* what[3] = {"total", "control", "residual"};
+    for (int a = 0; a < 2; ++a) {
         Panel p;
-        p.title = std::string(a.name) + " pointing error about its mean";
+        p.title = std::string(axisName[a]) + " pointing error about its mean";
         p.xLabel = "time [s]";
-        p.yLabel = std::string(a.name) + " [arcsec]";
-        const char* chans[3] = {a.total, a.ctrl, a.res};
-        const sim::SeriesStats* stats[3] = {a.st, a.sc, a.sr};
-        const char* what[3] = {"total", "control", "residual"};
+        p.yLabel = std::string(axisName[a]) + " [arcsec]";
         for (int k = 0; k < 3; ++k) {
             Series s;
             char label[160];
+            // + 0.0 and the rounding check keep "-0.00" out of the legend.
+            double st = units::radToArcsec(tr.staticRad[a][k]);
+            if (std::fabs(st) < 0.005) st = 0.0;
             std::snprintf(label, sizeof label, "%s: dynamic %.3f\", static %.2f\"", what[k],
-                          units::radToArcsec(stats[k]->dynamic), units::radToArcsec(stats[k]->staticValue));
+                          units::radToArcsec(tr.dynamicRad[a][k]), st + 0.0);
             s.label = label;
             s.lineWidth = k == 0 ? 1.6 : 1.1;
-            const auto& v = rec.channel(chans[k]);
+            const auto& v = tr.v[a][k];
             // Decimate to at most ~4000 points for readable vector output.
-            const std::size_t step = std::max<std::size_t>(1, t.size() / 4000);
-            for (std::size_t i = 0; i < t.size(); i += step) {
-                if (t[i] < run.statsStart) continue;
-                s.x.push_back(t[i]);
-                s.y.push_back(units::radToArcsec(v[i] - stats[k]->staticValue));
+            const std::size_t step = std::max<std::size_t>(1, tr.t.size() / 4000);
+            for (std::size_t i = 0; i < tr.t.size() && i < v.size(); i += step) {
+                if (tr.t[i] < tr.statsStart) continue;
+                s.x.push_back(tr.t[i]);
+                s.y.push_back(units::radToArcsec(v[i] - tr.staticRad[a][k]));
             }
             p.series.push_back(s);
         }
@@ -50,6 +62,56 @@ void writePointingPlot(const sim::RunResult& run, const std::string& title, cons
         fig.panels.push_back(p);
     }
     writeFigure(fig, basePath);
+}
+
+}  // namespace
+
+void writePointingPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath) {
+    const sim::Recording& rec = run.recording;
+    Trace tr;
+    tr.t = rec.channel("t");
+    tr.statsStart = run.statsStart;
+    const sim::PointingStats* stats[3] = {&run.total, &run.control, &run.residual};
+    for (int a = 0; a < 2; ++a)
+        for (int k = 0; k < 3; ++k) {
+            tr.v[a][k] = rec.channel(kChannels[a][k]);
+            const sim::SeriesStats& s = a == 0 ? stats[k]->xel : stats[k]->el;
+            tr.staticRad[a][k] = s.staticValue;
+            tr.dynamicRad[a][k] = s.dynamic;
+        }
+    plotTrace(tr, title, basePath);
+}
+
+void writePointingPlotFromRunDir(const std::string& runDir, const std::string& title, const std::string& basePath) {
+    namespace fs = std::filesystem;
+    const fs::path summaryPath = fs::path(runDir) / "summary.json";
+    const fs::path h5 = fs::path(runDir) / "timeseries.h5";
+    std::ifstream in(summaryPath);
+    if (!in) throw InputError(summaryPath.string(), "", "cannot read: not a run directory");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(summaryPath.string(), "", std::string("not valid JSON: ") + e.what());
+    }
+    Trace tr;
+    const char* groups[3] = {"pe_arcsec", "control_arcsec", "residual_arcsec"};
+    const char* axisKey[2] = {"xel", "el"};
+    try {
+        tr.statsStart = j.at("statistics_window_s").at(0).get<double>();
+        for (int a = 0; a < 2; ++a)
+            for (int k = 0; k < 3; ++k) {
+                const auto& s = j.at(groups[k]).at(axisKey[a]);
+                tr.staticRad[a][k] = units::arcsecToRad(s.at("static").get<double>());
+                tr.dynamicRad[a][k] = units::arcsecToRad(s.at("dynamic").get<double>());
+            }
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(summaryPath.string(), "", std::string("no pointing statistics (") + e.what() + ")");
+    }
+    tr.t = sim::readChannel(h5.string(), "t");
+    for (int a = 0; a < 2; ++a)
+        for (int k = 0; k < 3; ++k) tr.v[a][k] = sim::readChannel(h5.string(), kChannels[a][k]);
+    plotTrace(tr, title, basePath);
 }
 
 }  // namespace boresight::viz

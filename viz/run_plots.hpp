@@ -11,4 +11,9 @@ namespace boresight::viz {
 /// statistics window (static values in the legend), in arcsec.
 void writePointingPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath);
 
+/// The same plot from a run directory written by `boresight run` or a
+/// campaign (timeseries.h5 and summary.json). Throws InputError naming the
+/// file if the directory holds no complete run.
+void writePointingPlotFromRunDir(const std::string& runDir, const std::string& title, const std::string& basePath);
+
 }  // namespace boresight::viz

@@ -701,8 +701,10 @@ ReportResult writeReport(const ReportOptions& o) {
        << "- all cases with every figure: [results.csv](results.csv)\n\n";
     if (res.pending) note(res, md, "The campaign is not complete: the tables cover the " + std::to_string(res.done) + " done cases.");
 
+    if (!o.leadMarkdown.empty()) md << o.leadMarkdown << "\n";
+    for (const Table& t : o.leadTables) w.table(t, md);
     if (o.margins) controlTable(rows, sweepFile, sweepDir, w, md);
-    else note(res, md, "Control characteristics left out (--no-margins).");
+    else note(res, md, "Control characteristics left out (not requested: --no-margins, or a sweep run without --margins).");
     windTables(recs, o, w, md);
     scanTable(recs, w, md);
     trackingTable(recs, w, md);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "src/campaign/table.hpp"
+
 namespace boresight::campaign {
 
 /// A tracking-stability allocation: dynamic PE allowed at a wind speed.
@@ -27,6 +29,10 @@ struct ReportOptions {
     std::vector<BudgetPoint> budget = defaultBudget();
     bool margins = true;                      ///< compute PM/GM/bandwidth (linearised model per variant and elevation)
     bool plots = true;                        ///< PE against wind speed (needs gnuplot)
+    /// Placed first in report.md (the wind and scan sweeps put their own
+    /// tables and figures here): markdown, then tables written like the others.
+    std::string leadMarkdown;
+    std::vector<Table> leadTables;
 };
 
 struct ReportResult {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "src/cli/registry.hpp"
+#include "src/cli/study_options.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
@@ -118,6 +119,37 @@ CommandRegistrar reg(60, [](CLI::App& app) {
                               "--el-max"})
             given[f] = cmd->count(f) > 0;
         run(*a, given);
+    });
+
+    struct SweepArgs {
+        StudyArgs study;
+        campaign::ScanSweepOptions scan;
+        double duration = 0;
+    };
+    auto w = std::make_shared<SweepArgs>();
+    CLI::App* sweep = scanCmd->add_subcommand(
+        "sweep",
+        "The Lissajous-daisy scan (the default pattern of docs/scans.md: 5 x 10 deg, 12 precessing repetitions, "
+        "3 deg/s and 1 deg/s^2 on the sky) at each elevation, without and with feedforward, run as a campaign "
+        "(local worker processes, resumable; docs/campaigns.md, 'Wind and scan sweeps'). Writes to --out: "
+        "report.md with the decomposition table (total, control, residual x XEL, EL x elevation), the gain from "
+        "feedforward, time plots at EL 20 (total, control and residual, XEL and EL); tables/*.md/.csv/.tex, "
+        "results.csv and the campaign folder campaign/. An elevation at which the scan exceeds an axis limit is "
+        "refused before anything runs, naming the highest feasible elevation.");
+    addStudyOptions(*sweep, w->study, "20,30,45");
+    sweep->add_option("--duration", w->duration, "Simulated seconds per case (default: the whole pattern, 362 s)")
+        ->check(CLI::PositiveNumber);
+    sweep->add_option("--settling", w->scan.settlingS,
+                      "Seconds at the start left out of the statistics (default 7: the ramp-in lasts 6.6 s)")
+        ->check(CLI::NonNegativeNumber);
+    sweep->add_option("--azimuth", w->scan.azimuthDeg, "Azimuth of the scan centre, deg (default 0)");
+    sweep->add_option("--plot-elevation", w->scan.plotElevationDeg,
+                      "Time plots at the simulated elevation nearest this, deg (default 20)");
+    sweep->callback([w]() {
+        resolveStudyArgs(w->study);
+        w->scan.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
+        if (w->duration > 0) w->scan.durationS = w->duration;
+        finishStudy(campaign::runScanSweep(w->study.options, w->scan), w->study.options.outDir);
     });
 });
 

@@ -6,6 +6,7 @@
 
 #include "src/cli/common_options.hpp"
 #include "src/cli/registry.hpp"
+#include "src/cli/study_options.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "wind/wind_blocks.hpp"
@@ -193,6 +194,47 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     synth->add_option("--seed", s->seed, "Random seed (std::mt19937_64; default 1)");
     synth->add_option("--out", s->out, "Output CSV file ('-' for stdout)")->required();
     synth->callback([s]() { runSynth(*s); });
+
+    struct SweepArgs {
+        StudyArgs study;
+        campaign::WindSweepOptions wind;
+        std::string speeds = "3.5,9,15", angles = "0,45,90,135,180", budget;
+    };
+    auto w = std::make_shared<SweepArgs>();
+    CLI::App* sweep = wind->add_subcommand(
+        "sweep",
+        "Wind-loaded tracking over elevation x wind speed x angle of attack, run as a campaign (local worker "
+        "processes, resumable; docs/campaigns.md, 'Wind and scan sweeps'). Each case tracks at the elevation in "
+        "synthetic turbulent wind whose RMS horizontal speed is the class speed. Writes to --out: report.md with "
+        "the mean dynamic PE and control contribution per elevation and speed (XEL, EL; mean over the angles of "
+        "attack), the budget comparison at EL 20 with margin factors, and the plot of PE against wind speed; "
+        "tables/*.md/.csv/.tex, results.csv, and the campaign folder campaign/.");
+    addStudyOptions(*sweep, w->study, "20,60,90");
+    sweep->add_option("--speeds", w->speeds, "RMS horizontal wind speeds, m/s (default 3.5,9,15: the budget speeds)");
+    sweep->add_option("--angles", w->angles,
+                      "Angles of attack, deg (default 0,45,90,135,180; 0 = wind into the aperture, docs/wind-loads.md)");
+    sweep->add_option("--duration", w->wind.durationS, "Simulated seconds per case (default 1000: one wind block)")
+        ->check(CLI::PositiveNumber);
+    sweep->add_option("--settling", w->wind.settlingS,
+                      "Seconds at the start of each case left out of the statistics (default 20)")
+        ->check(CLI::NonNegativeNumber);
+    sweep->add_option("--azimuth", w->wind.azimuthDeg, "Azimuth of the telescope, deg (default 0)");
+    sweep->add_option("--spectrum", w->wind.spectrum, "Wind spectrum: kaimal (default), vonkarman or davenport")
+        ->check(CLI::IsMember({"kaimal", "vonkarman", "davenport"}));
+    sweep->add_option("--seed", w->wind.seed, "Seed of the synthetic wind (default 1; the same for every case)")
+        ->check(CLI::NonNegativeNumber);
+    sweep->add_option("--budget", w->budget,
+                      "Allocations SPEED:ARCSEC,... for the budget table (default 3.5:0.30,9:2.0,15:5.5)");
+    sweep->add_option("--budget-elevation", w->wind.budgetElevationDeg,
+                      "Elevation of the budget comparison, deg (default 20)");
+    sweep->callback([w]() {
+        resolveStudyArgs(w->study);
+        w->wind.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
+        w->wind.speedsMs = campaign::parseNumberList(w->speeds, "--speeds");
+        w->wind.anglesDeg = campaign::parseNumberList(w->angles, "--angles");
+        if (!w->budget.empty()) w->wind.budget = campaign::parseBudget(w->budget);
+        finishStudy(campaign::runWindSweep(w->study.options, w->wind), w->study.options.outDir);
+    });
 });
 
 }  // namespace

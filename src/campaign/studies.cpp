@@ -1,0 +1,386 @@
+#include "src/campaign/studies.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "src/campaign/executor.hpp"
+#include "src/campaign/folder.hpp"
+#include "src/campaign/sweep.hpp"
+#include "src/common/error.hpp"
+#include "viz/plot.hpp"
+#include "viz/run_plots.hpp"
+
+namespace fs = std::filesystem;
+
+namespace boresight::campaign {
+namespace {
+
+/// Shortest text that reads back as the same double (no 59.99999999999999 for 60).
+std::string num(double v) {
+    char b[40];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(b, sizeof b, "%.*g", digits, v);
+        if (std::stod(b) == v) break;
+    }
+    return b;
+}
+
+/// "20, 60 and 90" for prose.
+std::string prose(const std::vector<double>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : i + 1 == v.size() ? " and " : ", ") + num(v[i]);
+    return s;
+}
+
+std::string list(const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+    return s + "]";
+}
+
+/// A YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit) {
+    if (v.empty()) throw InputError(option, "", "give at least one value");
+    std::set<double> seen;
+    for (double x : v) {
+        if (!std::isfinite(x) || x < lo || x > hi)
+            throw InputError(option, "", num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
+                                             "] " + unit);
+        if (!seen.insert(x).second) throw InputError(option, "", num(x) + " is given twice");
+    }
+}
+
+std::string absolutePath(const std::string& p, const std::string& option) {
+    if (p.empty()) return p;
+    if (!fs::exists(p)) throw InputError(p, "", "no such file (" + option + ")");
+    return fs::absolute(p).lexically_normal().string();
+}
+
+std::string baseHeader(const StudyOptions& s) {
+    if (s.modelPath.empty()) throw InputError("MODEL", "", "give the model file");
+    std::string t = "  model: " + quoted(absolutePath(s.modelPath, "MODEL")) + "\n";
+    if (!s.controlPath.empty()) t += "  control: " + quoted(absolutePath(s.controlPath, "--control")) + "\n";
+    return t;
+}
+
+const std::string kQuantities[3] = {"total", "control", "residual"};
+const std::string kFigure[3] = {"pe", "control", "residual"};
+const std::string kAxes[2] = {"xel", "el"};
+const std::string kAxisName[2] = {"XEL", "EL"};
+
+/// Dynamic PE of the done scan cases, by (elevation, feedforward): [quantity][axis], arcsec; mean over cases sharing the key.
+struct ScanCell {
+    double el = 0;
+    int ff = -1;  // -1 unknown, 0 off, 1 on
+    double v[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    int n = 0;
+};
+
+std::vector<ScanCell> scanCells(const std::vector<CaseRow>& rows) {
+    std::map<std::pair<long long, int>, ScanCell> cells;
+    for (const CaseRow& r : rows) {
+        if (r.status != "done" || (r.caseType != "scan" && r.caseType != "both") || !r.elevationDeg) continue;
+        const int ff = r.scanFeedforward ? (*r.scanFeedforward ? 1 : 0) : -1;
+        ScanCell& c = cells[{std::llround(*r.elevationDeg * 1e6), ff}];
+        c.el = *r.elevationDeg;
+        c.ff = ff;
+        bool ok = true;
+        double v[3][2];
+        for (int q = 0; q < 3; ++q)
+            for (int a = 0; a < 2; ++a) {
+                const auto f = r.figure(kFigure[q] + "_" + kAxes[a] + "_dynamic");
+                if (!f) ok = false;
+                v[q][a] = f.value_or(NAN);
+            }
+        if (!ok) continue;
+        for (int q = 0; q < 3; ++q)
+            for (int a = 0; a < 2; ++a) c.v[q][a] = (c.v[q][a] * c.n + v[q][a]) / (c.n + 1);
+        ++c.n;
+    }
+    std::vector<ScanCell> out;
+    for (auto& [k, c] : cells)
+        if (c.n) out.push_back(c);
+    return out;
+}
+
+std::vector<double> elevationsOf(const std::vector<ScanCell>& cells) {
+    std::vector<double> els;
+    for (const auto& c : cells)
+        if (els.empty() || std::fabs(els.back() - c.el) > 1e-6) els.push_back(c.el);
+    return els;
+}
+
+const ScanCell* findCell(const std::vector<ScanCell>& cells, double el, int ff) {
+    for (const auto& c : cells)
+        if (c.ff == ff && std::fabs(c.el - el) <= 1e-6) return &c;
+    return nullptr;
+}
+
+std::string ffText(int ff) { return ff < 0 ? "-" : ff ? "on" : "off"; }
+
+/// Run a study's sweep into OUT/campaign and report into OUT.
+StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, ReportOptions ro,
+                     const std::function<void(const std::vector<CaseRow>&, ReportOptions&)>& addLead) {
+    if (s.outDir.empty()) throw InputError("--out", "", "give the output folder");
+    const fs::path out = fs::absolute(s.outDir);
+    const fs::path cdir = out / "campaign";
+    const std::string label = (fs::path(s.outDir) / "campaign" / "sweep.yaml").string();
+    Sweep sw = parseSweep(sweepText, label, cdir.string());  // every path in the text is absolute
+    resolveScanDurations(sw);
+
+    // Refuse what boresight run would refuse, before anything runs.
+    const std::vector<std::string> errors = validateCases(sw);
+    for (std::size_t i = 0; i < errors.size(); ++i)
+        if (!errors[i].empty()) throw InputError("", "", "case " + sw.cases[i].name + " cannot run: " + errors[i]);
+
+    // An earlier, different sweep in the same folder would be mixed into the tables.
+    if (fs::exists(databasePath(cdir)) && !s.prune) {
+        Database db(databasePath(cdir).string(), true);
+        std::set<std::string> ids;
+        for (const auto& c : sw.cases) ids.insert(c.id);
+        std::size_t stale = 0;
+        for (const auto& r : db.loadCases()) stale += ids.count(r.id) ? 0 : 1;
+        if (stale)
+            throw InputError(cdir.string(), "",
+                             std::to_string(stale) + " case(s) of an earlier sweep with other settings (or another model) "
+                             "are in this folder and would be mixed into the tables; use another --out, or --prune to "
+                             "delete them (the cases of this sweep that are already done are kept either way)");
+    }
+
+    RunOptions o;
+    o.outDir = cdir.string();
+    o.workers = s.workers;
+    o.quiet = s.quiet;
+    o.prune = s.prune;
+    StudyResult res;
+    res.exitCode = runCampaign(sw, o);
+    if (res.exitCode == 130) return res;  // interrupted: rerun to finish; no report of a partial study
+
+    std::vector<CaseRow> rows;
+    {
+        Database db(databasePath(cdir).string(), true);
+        rows = db.loadCases();
+    }
+    ro.campaignDir = cdir.string();
+    ro.outDir = out.string();
+    ro.margins = s.margins;
+    ro.plots = s.plots;
+    addLead(rows, ro);
+    const ReportResult rep = writeReport(ro);
+    res.files = rep.files;
+    res.notes = rep.notes;
+    return res;
+}
+
+}  // namespace
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
+    std::vector<double> v;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        std::size_t used = 0;
+        double x = 0;
+        try {
+            x = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+        if (item.empty() || used != item.size() || !std::isfinite(x))
+            throw InputError(option, "", "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
+        v.push_back(x);
+    }
+    if (v.empty()) throw InputError(option, "", "give at least one value");
+    return v;
+}
+
+std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
+    checkList(w.elevationsDeg, "--elevations", 0, 90, "deg");
+    checkList(w.speedsMs, "--speeds", 0.1, 100, "m/s");
+    checkList(w.anglesDeg, "--angles", -360, 360, "deg");
+    if (!(w.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
+        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
+    std::ostringstream t;
+    t << "# Written by `boresight wind sweep`: wind-loaded tracking, elevation x wind speed x angle of attack.\n"
+      << "campaign: wind-sweep\n"
+      << "description: >-\n  Wind sweep: tracking at EL " << prose(w.elevationsDeg) << " deg in synthetic " << w.spectrum
+      << " wind of RMS horizontal speed " << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg)
+      << " deg, " << num(w.durationS) << " s per case (statistics after " << num(w.settlingS) << " s), seed " << w.seed
+      << ".\n"
+      << "base:\n" << baseHeader(s)
+      << "  type: tracking\n"
+      << "  pose: {azimuth_deg: " << num(w.azimuthDeg) << ", elevation_deg: " << num(w.elevationsDeg.front()) << "}\n"
+      << "  duration_s: " << num(w.durationS) << "\n"
+      << "  settling_s: " << num(w.settlingS) << "\n"
+      << "  seed: " << w.seed << "\n"
+      << "  output: {frames_hz: 0}\n"
+      << "  wind:\n    source: synthetic\n    speed_ms: " << num(w.speedsMs.front())
+      << "\n    angle_of_attack_deg: " << num(w.anglesDeg.front()) << "\n    spectrum: " << w.spectrum << "\n"
+      << "axes:\n"
+      << "  pose.elevation_deg: " << list(w.elevationsDeg) << "\n"
+      << "  wind.speed_ms: " << list(w.speedsMs) << "\n"
+      << "  wind.angle_of_attack_deg: " << list(w.anglesDeg) << "\n"
+      << "case_name: \"wind-el{pose.elevation_deg}-v{wind.speed_ms}-aoa{wind.angle_of_attack_deg}\"\n";
+    return t.str();
+}
+
+std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o) {
+    checkList(o.elevationsDeg, "--elevations", 0, 90, "deg");
+    if (o.durationS && !(*o.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (!(o.settlingS >= 0) || (o.durationS && o.settlingS >= *o.durationS))
+        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" +
+                                                 num(o.durationS.value_or(0)) + " s)");
+    std::ostringstream t;
+    t << "# Written by `boresight scan sweep`: the Lissajous-daisy over elevation, feedforward off and on.\n"
+      << "campaign: scan-sweep\n"
+      << "description: >-\n  Scan sweep: the Lissajous-daisy (5 x 10 deg, 12 repetitions precessing by 15 deg, "
+         "3 deg/s and 1 deg/s^2 on the sky) at EL "
+      << prose(o.elevationsDeg) << " deg without and with feedforward, "
+      << (o.durationS ? "the first " + num(*o.durationS) + " s" : std::string("the whole pattern"))
+      << " (statistics after " << num(o.settlingS) << " s).\n"
+      << "base:\n" << baseHeader(s)
+      << "  type: scan\n"
+      << "  pose: {azimuth_deg: " << num(o.azimuthDeg) << ", elevation_deg: " << num(o.elevationsDeg.front()) << "}\n";
+    if (o.durationS) t << "  duration_s: " << num(*o.durationS) << "\n";
+    t << "  settling_s: " << num(o.settlingS) << "\n"
+      << "  scan:\n"
+         "    pattern: lissajous_daisy\n"
+         "    amplitude_xel_deg: 5\n"
+         "    amplitude_el_deg: 10\n"
+         "    frequency_xel: 2\n"
+         "    frequency_el: 1\n"
+         "    phase_deg: 0\n"
+         "    precession_deg: 15\n"
+         "    repetitions: 12\n"
+         "    ramp_s: auto\n"
+         "    limits: {speed_deg_s: 3, acceleration_deg_s2: 1}\n"
+         "    feedforward: false\n"
+      << "axes:\n"
+      << "  pose.elevation_deg: " << list(o.elevationsDeg) << "\n"
+      << "  scan.feedforward: [false, true]\n"
+      << "case_name: \"scan-daisy-el{pose.elevation_deg}-ff{scan.feedforward}\"\n";
+    return t.str();
+}
+
+Table scanLayoutTable(const std::vector<CaseRow>& rows) {
+    const std::vector<ScanCell> cells = scanCells(rows);
+    const std::vector<double> els = elevationsOf(cells);
+    std::set<int> ffs;
+    for (const auto& c : cells) ffs.insert(c.ff);
+    Table t;
+    t.id = "scan_layout";
+    t.title = "Scan-induced pointing error: quantity x axis x elevation";
+    t.caption = "Dynamic PE (RMS about the mean over the statistics window) of the Lissajous-daisy scan, arcsec: the "
+                "total line-of-sight error, the position-control contribution (encoder minus command) and the residual "
+                "(total minus control, formed in the time domain before the RMS), for each centre elevation, "
+                "without and with velocity and acceleration feedforward.";
+    for (const char* h : {"quantity", "axis", "feedforward"}) t.header.push_back(h);
+    for (double el : els) t.header.push_back("EL " + num(el) + " deg [arcsec]");
+    for (int q = 0; q < 3; ++q)
+        for (int a = 0; a < 2; ++a)
+            for (int ff : ffs) {
+                std::vector<Cell> row = {textCell(kQuantities[q]), textCell(kAxisName[a]), textCell(ffText(ff))};
+                for (double el : els) {
+                    const ScanCell* c = findCell(cells, el, ff);
+                    row.push_back(c ? numberCell(c->v[q][a], 3) : textCell("n/a"));
+                }
+                t.rows.push_back(row);
+            }
+    return t;
+}
+
+Table feedforwardGainTable(const std::vector<CaseRow>& rows) {
+    const std::vector<ScanCell> cells = scanCells(rows);
+    Table t;
+    t.id = "scan_feedforward";
+    t.title = "What feedforward gains on the scan";
+    t.caption = "Dynamic PE (arcsec) without and with feedforward and the factor off / on (> 1: feedforward reduces "
+                "the error), per axis and centre elevation.";
+    for (const char* h : {"axis", "EL [deg]", "control off", "control on", "control off/on", "total off", "total on",
+                          "total off/on", "residual off", "residual on"})
+        t.header.push_back(h);
+    for (int a = 0; a < 2; ++a)
+        for (double el : elevationsOf(cells)) {
+            const ScanCell* off = findCell(cells, el, 0);
+            const ScanCell* on = findCell(cells, el, 1);
+            if (!off || !on) continue;
+            t.rows.push_back({textCell(kAxisName[a]), numberCell(el, 1), numberCell(off->v[1][a], 3),
+                              numberCell(on->v[1][a], 3), numberCell(off->v[1][a] / on->v[1][a], 1),
+                              numberCell(off->v[0][a], 3), numberCell(on->v[0][a], 3),
+                              numberCell(off->v[0][a] / on->v[0][a], 1), numberCell(off->v[2][a], 3),
+                              numberCell(on->v[2][a], 3)});
+        }
+    return t;
+}
+
+StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w) {
+    const std::string text = windSweepText(s, w);
+    ReportOptions ro;
+    ro.budget = w.budget;
+    ro.budgetElevationDeg = w.budgetElevationDeg;
+    return runStudy(text, s, ro, [&](const std::vector<CaseRow>& rows, ReportOptions& r) {
+        std::ostringstream md;
+        md << "## Wind sweep\n\nTracking at EL " << prose(w.elevationsDeg) << " deg, azimuth " << num(w.azimuthDeg)
+           << " deg, in synthetic " << w.spectrum << " wind (seed " << w.seed << ") of RMS horizontal speed "
+           << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg) << " deg: " << rows.size()
+           << " cases of " << num(w.durationS) << " s, statistics after " << num(w.settlingS)
+           << " s. The sweep file is [campaign/sweep.yaml](campaign/sweep.yaml); every run is in campaign/runs/. "
+              "Rerunning the same command resumes; the figures below come from the results database.\n";
+        r.leadMarkdown = md.str();
+    });
+}
+
+StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o) {
+    const std::string text = scanSweepText(s, o);
+    return runStudy(text, s, ReportOptions{}, [&](const std::vector<CaseRow>& rows, ReportOptions& r) {
+        std::ostringstream md;
+        md << "## Scan sweep\n\nThe Lissajous-daisy scan (docs/scans.md) at EL " << prose(o.elevationsDeg)
+           << " deg without and with feedforward: " << rows.size()
+           << " cases. The sweep file is [campaign/sweep.yaml](campaign/sweep.yaml); every run is in campaign/runs/.\n\n";
+        // Time plots at the elevation nearest the plot elevation.
+        const CaseRow* best[2] = {nullptr, nullptr};
+        for (const CaseRow& row : rows) {
+            if (row.status != "done" || !row.elevationDeg || !row.scanFeedforward || row.runDir.empty()) continue;
+            const CaseRow*& b = best[*row.scanFeedforward ? 1 : 0];
+            if (!b || std::fabs(*row.elevationDeg - o.plotElevationDeg) < std::fabs(*b->elevationDeg - o.plotElevationDeg))
+                b = &row;
+        }
+        for (int ff = 0; ff < 2 && s.plots; ++ff) {
+            if (!best[ff]) continue;
+            const std::string el = num(*best[ff]->elevationDeg);
+            const std::string stem = "scan_el" + el + "_ff-" + ffText(ff) + "_pe";
+            const std::string title = "Lissajous-daisy scan at EL " + el + " deg, feedforward " + ffText(ff);
+            try {
+                fs::create_directories(fs::path(r.outDir) / "plots");
+                viz::writePointingPlotFromRunDir((fs::path(r.campaignDir) / best[ff]->runDir).string(), title,
+                                                 (fs::path(r.outDir) / "plots" / stem).string());
+                md << "![" << title << "](plots/" << stem << ".png)\n\n";
+            } catch (const std::exception& e) {
+                md << "> Time plot left out: " << e.what() << "\n\n";
+            }
+        }
+        r.leadMarkdown = md.str();
+        r.leadTables = {scanLayoutTable(rows)};
+        Table gain = feedforwardGainTable(rows);
+        if (!gain.empty()) r.leadTables.push_back(gain);
+    });
+}
+
+}  // namespace boresight::campaign

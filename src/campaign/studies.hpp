@@ -1,0 +1,78 @@
+#pragma once
+// The standard studies as front-ends of the campaign engine:
+//   boresight wind sweep MODEL ...   wind-loaded tracking over elevation x speed x angle of attack
+//   boresight scan sweep MODEL ...   the Lissajous-daisy scan over elevation, feedforward off and on
+// Each builds a sweep (the text of a sweep file, docs/campaigns.md), runs it
+// with runCampaign into OUT/campaign (resumable like any campaign) and writes
+// the campaign report plus the study's own tables and plots into OUT.
+// Outputs and definitions: docs/campaigns.md ("Wind and scan sweeps").
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/campaign/database.hpp"
+#include "src/campaign/report.hpp"
+#include "src/campaign/table.hpp"
+
+namespace boresight::campaign {
+
+/// What every study takes besides its axes.
+struct StudyOptions {
+    std::string modelPath;          ///< URDF of the telescope
+    std::string controlPath;        ///< controller file; "" = the model's default (control.yaml next to it)
+    std::string outDir;             ///< OUT: OUT/campaign is the campaign folder, the report goes to OUT
+    int workers = 0;                ///< 0 = the cores
+    bool quiet = false;
+    bool prune = false;             ///< allow replacing the cases of an earlier, different sweep in OUT/campaign
+    bool plots = true;
+    bool margins = false;           ///< add the control-characteristics table (linearised model per elevation)
+};
+
+struct WindSweepOptions {
+    std::vector<double> elevationsDeg = {20, 60, 90};
+    std::vector<double> speedsMs = {3.5, 9, 15};
+    std::vector<double> anglesDeg = {0, 45, 90, 135, 180};
+    double durationS = 1000;        ///< per case: the length of a wind block
+    double settlingS = 20;
+    double azimuthDeg = 0;
+    std::string spectrum = "kaimal";
+    long long seed = 1;
+    std::vector<BudgetPoint> budget = defaultBudget();
+    double budgetElevationDeg = 20;
+};
+
+struct ScanSweepOptions {
+    std::vector<double> elevationsDeg = {20, 30, 45};
+    std::optional<double> durationS;  ///< default: the whole pattern (ramps included)
+    double settlingS = 7;             ///< statistics start after the ramp-in (6.56 s for the default pattern)
+    double azimuthDeg = 0;
+    double plotElevationDeg = 20;     ///< the time plot is made at the simulated elevation nearest this
+};
+
+/// The sweep file text of a study (model and control paths made absolute).
+/// Throws InputError naming `option` for empty lists, duplicates, or values
+/// out of range.
+std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w);
+std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o);
+
+/// The scan decomposition in the layout of the reference analysis: a row per
+/// quantity (total, control, residual) x axis (XEL, EL) x feedforward, a column
+/// per elevation; dynamic PE in arcsec. From the done scan cases of `rows`.
+Table scanLayoutTable(const std::vector<CaseRow>& rows);
+/// What feedforward gains per axis and elevation: control contribution and
+/// total without and with it, and their ratio (off / on).
+Table feedforwardGainTable(const std::vector<CaseRow>& rows);
+
+struct StudyResult {
+    int exitCode = 0;               ///< of the campaign run: 0 all done, 1 some failed, 130 interrupted
+    std::vector<std::string> files; ///< written into OUT (relative)
+    std::vector<std::string> notes;
+};
+
+StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w);
+StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o);
+
+/// "20,60,90" -> {20, 60, 90}; InputError naming `option` for anything else.
+std::vector<double> parseNumberList(const std::string& text, const std::string& option);
+
+}  // namespace boresight::campaign
