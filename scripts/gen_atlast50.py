@@ -510,7 +510,7 @@ def build(p, outdir):
     w('             acceleration_limit="%.10g"/>' % math.radians(p["el_acc_deg_s2"]))
     w('  <bs:encoder joint="el" side="load"/>')
 
-    # Aerodynamics (docs/wind-loads.md; values and sources in models/atlast50/README.md).
+    # Aerodynamics (docs/wind-loads.md; values and sources in models/atlast50/README.md, "Aerodynamic coefficients").
     w("  <!-- Aerodynamic coefficients. Dish: solid paraboloid, coefficients against the angle between the")
     w("       wind and the dish axis (0 = wind into the aperture), reference area pi D^2/4, length D, moments")
     w("       about the vertex; representative of the wind-tunnel trends for f/D 0.3-0.4 reflectors. -->")

@@ -1,9 +1,10 @@
 # Cascaded main-axis controllers of the 50 m reference model (format: docs/control.md).
 #
 # Sampled at 200 Hz: the position loops of large telescopes run at 100-200 Hz
-# (the ZOH and computation delay cost 1.4 deg of phase at the 1.6 Hz
-# position bandwidth), and every controller sample ends an integrator step, so
-# the rate also sets the simulation speed (docs/performance.md).
+# (the ZOH, half a sample, and the 1 ms computation delay cost 2.0 deg of
+# phase at the 1.6 Hz position bandwidth, 0.8 deg at the 0.64 Hz crossover),
+# and every controller sample ends an integrator step, so the rate also sets
+# the simulation speed (docs/performance.md).
 # Drive stage: current-loop lag 3 ms, computation/transport delay 1 ms.
 #
 # Gains from `boresight tune` against the published targets (BRIEF.md), averaged over EL 20/60/90:

@@ -59,7 +59,7 @@ void runBode(const BodeArgs& a) {
     writeFileAtomic(dir / "closed_loop.csv", linear::csvResponse(an.frequencyHz, an.closedLoop));
     viz::writeBodePlot(an, a.elevation, (dir / "bode").string());
     std::printf("%s EL %.0f deg: phase margin %.2f deg at %.3f Hz, gain margin %.2f dB at %.3f Hz, bandwidth %.3f Hz\n"
-                "wrote %s/{margins.json, open_loop.csv, closed_loop.csv, bode.svg, bode.png}\n",
+                "wrote %s/{margins.json, open_loop.csv, closed_loop.csv, bode.svg, bode.png, bode.gp, bode.dat}\n",
                 a.axis.c_str(), a.elevation, an.margins.phaseMarginDeg, an.margins.gainCrossoverHz,
                 an.margins.gainMarginDb, an.margins.phaseCrossoverHz, an.bandwidthHz, dir.string().c_str());
 }
@@ -143,7 +143,9 @@ void runLinearize(const LinearizeArgs& a) {
     std::string in, out;
     if (a.loop == "open") {
         // L = -(encoder / loop_input): export with the sign folded in, so that
-        // margin(L) in Octave/MATLAB gives the loop margins directly.
+        // L is the return ratio (margins from its frequency response, e.g.
+        // freqresp/bode in Octave; Octave's margin() is unreliable on a
+        // 76-state discrete model: docs/control.md).
         s = linear::select(m.closedLoop, {m.input(a.axis + ".loop_input")}, {m.output(a.axis + ".encoder")});
         s.C *= -1;
         s.D *= -1;
@@ -233,7 +235,8 @@ CommandRegistrar reg(30, [](CLI::App& app) {
         cmd->add_option("--elevation", args->elevation, "Elevation of the pose, deg")->required();
         cmd->add_option("--azimuth", args->azimuth, "Azimuth of the pose, deg (default 0)");
         cmd->add_option("--loop", args->loop,
-                        "open: L(z) with the position loop broken (margin(L) gives the margins); closed: T(z) from "
+                        "open: L(z), the return ratio with the position loop broken (its frequency response gives the "
+                        "margins); closed: T(z) from "
                         "command to encoder")
             ->check(CLI::IsMember({"open", "closed"}))
             ->required();

@@ -95,7 +95,8 @@ ServoPlant buildServoPlant(const model::BuiltSystem& sys, const control::Control
 /// Close the loops of a plant with the controllers of `control` (cheap).
 /// openAxis "az"/"el" opens that axis's position loop (its encoder feedback
 /// comes from <axis>.loop_input); "" keeps both closed. Throws InputError if
-/// the plant was built for another sample rate or drive stage.
+/// the plant was built for another sample rate. The drive stages are not
+/// compared: `control` must have the drive stages the plant was built with.
 ServoModel closeServo(const model::BuiltSystem& sys, const ServoPlant& plant, const control::ControlConfig& control,
                       const std::string& openAxis = "");
 

@@ -23,9 +23,8 @@ struct TuneResult {
     bool met = false;                   // every target within its tolerance at every elevation
 };
 
-/// Tunes position kp, position ki and velocity kp of `axis` (velocity ki is
-/// kept as a fixed ratio of the velocity-loop speed; filters, feedforward and
-/// drive stage untouched). Tolerances for "met": bandwidth 10 %, phase margin
+/// Tunes position kp, position ki and velocity kp of `axis` (velocity ki,
+/// filters, feedforward and drive stage keep the values of `start`). Tolerances for "met": bandwidth 10 %, phase margin
 /// 5 deg, gain margin 2 dB.
 TuneResult tuneAxis(const model::BuiltSystem& sys, const control::ControlConfig& start, const std::string& axis,
                     const TuneTargets& targets);

@@ -57,9 +57,9 @@ ChiefRay traceChiefRay(const model::BuiltSystem& sys, const Optics& optics, cons
 /// commanded azimuth/elevation (rad): tangent-plane coordinates
 ///   xel = asin(d . e_az),  el = atan2(d . e_el, d . b)
 /// with b the commanded direction and e_az, e_el the unit vectors of
-/// increasing azimuth and elevation there. These equal (AZ_los - AZ_cmd) cos EL
-/// and EL_los - EL_cmd to second order in the errors and stay defined at the
-/// zenith.
+/// increasing azimuth and elevation there. These agree with
+/// (AZ_los - AZ_cmd) cos EL and EL_los - EL_cmd to first order in the errors
+/// (they differ at second order) and stay defined at the zenith.
 struct SkyOffset {
     double xel = 0, el = 0;  // rad
 };

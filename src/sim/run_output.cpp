@@ -10,6 +10,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "boresight/version.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
@@ -76,7 +78,9 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
     j["status"] = r.status;
     j["error"] = r.error.empty() ? nlohmann::json() : nlohmann::json(r.error);
     j["warnings"] = r.warnings;
-    j["pose_deg"] = {{"azimuth", units::radToDeg(c.azimuth)}, {"elevation", units::radToDeg(c.elevation)}};
+    // Degrees as given (60, not 59.99999999999999 after deg -> rad -> deg).
+    auto deg = [](double rad) { return std::round(units::radToDeg(rad) * 1e9) / 1e9 + 0.0; };
+    j["pose_deg"] = {{"azimuth", deg(c.azimuth)}, {"elevation", deg(c.elevation)}};
     j["pe_arcsec"] = statsJson(r.total);
     j["control_arcsec"] = statsJson(r.control);
     j["residual_arcsec"] = statsJson(r.residual);
@@ -168,26 +172,31 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
 
     writeTimeseries((tmp / "timeseries.h5").string(), c, r);
 
+    // Emitted by yaml-cpp, so paths and host names with quotes, colons or
+    // non-ASCII characters stay valid YAML; the case text as a literal block.
+    YAML::Emitter y;
+    y << YAML::BeginMap;
+    y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "boresight_version" << YAML::Value << YAML::DoubleQuoted << p.version;
+    y << YAML::Key << "git_commit" << YAML::Value << YAML::DoubleQuoted << p.gitCommit;
+    y << YAML::Key << "started_utc" << YAML::Value << YAML::DoubleQuoted << p.startedUtc;
+    y << YAML::Key << "host" << YAML::Value << YAML::DoubleQuoted << p.host;
+    y << YAML::Key << "model_file" << YAML::Value << YAML::DoubleQuoted << p.modelFile;
+    y << YAML::Key << "model_sha256" << YAML::Value << YAML::DoubleQuoted << p.modelSha256;
+    y << YAML::Key << "control_file" << YAML::Value << YAML::DoubleQuoted << p.controlFile;
+    y << YAML::Key << "control_sha256" << YAML::Value << YAML::DoubleQuoted << p.controlSha256;
+    y << YAML::Key << "seed" << YAML::Value << c.seed;
+    y << YAML::Key << "integrator" << YAML::Value << YAML::DoubleQuoted << r.integratorDescription;
+    y << YAML::Key << "wall_s" << YAML::Value << r.wallS;
+    y << YAML::Key << "status" << YAML::Value << YAML::DoubleQuoted << r.status;
+    y << YAML::EndMap;
+    y << YAML::Key << "case_file" << YAML::Value << YAML::DoubleQuoted << fs::absolute(c.file).string();
+    y << YAML::Key << "case" << YAML::Value << YAML::Literal << c.yamlText;
+    y << YAML::EndMap;
     std::ostringstream resolved;
     resolved << "# Resolved case written by boresight " << p.version << " (" << p.gitCommit << ")\n"
              << "# The case file as read follows under 'case:'; paths resolved below.\n"
-             << "provenance:\n"
-             << "  boresight_version: \"" << p.version << "\"\n"
-             << "  git_commit: \"" << p.gitCommit << "\"\n"
-             << "  started_utc: \"" << p.startedUtc << "\"\n"
-             << "  host: \"" << p.host << "\"\n"
-             << "  model_file: \"" << p.modelFile << "\"\n"
-             << "  model_sha256: \"" << p.modelSha256 << "\"\n"
-             << "  control_file: \"" << p.controlFile << "\"\n"
-             << "  control_sha256: \"" << p.controlSha256 << "\"\n"
-             << "  seed: " << c.seed << "\n"
-             << "  integrator: \"" << r.integratorDescription << "\"\n"
-             << "  wall_s: " << r.wallS << "\n"
-             << "  status: \"" << r.status << "\"\n"
-             << "case_file: \"" << fs::absolute(c.file).string() << "\"\n"
-             << "case: |\n";
-    std::istringstream lines(c.yamlText);
-    for (std::string line; std::getline(lines, line);) resolved << "  " << line << "\n";
+             << y.c_str() << "\n";
     writeFileAtomic(tmp / "case.resolved.yaml", resolved.str());
     // summary.json last: its presence marks a complete directory.
     writeFileAtomic(tmp / "summary.json", summaryJson(c, r).dump(2) + "\n");

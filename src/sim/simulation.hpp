@@ -33,8 +33,8 @@ struct PointingStats {
 };
 
 struct RunResult {
-    std::string status = "ok";                   // ok | diverged | failed
-    std::string error;                           // for diverged/failed: what, when, where
+    std::string status = "ok";                   // ok | diverged (NaN, runaway state or integrator failure)
+    std::string error;                           // for diverged: what, when, where
     Recording recording;
     PointingStats total, control, residual;      // rad
     double statsStart = 0, statsEnd = 0;         // s

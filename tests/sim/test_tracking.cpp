@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "controllers/control_config.hpp"
 #include "src/common/units.hpp"
@@ -182,6 +183,13 @@ TEST(RunCommand, WritesTheRunDirectoryAndSummary) {
     const std::string resolved((std::istreambuf_iterator<char>(rc)), std::istreambuf_iterator<char>());
     for (const char* k : {"boresight_version", "git_commit", "model_sha256", "seed", "integrator", "wall_s"})
         EXPECT_NE(resolved.find(k), std::string::npos) << k;
+    // It is YAML that reads back: the case text verbatim, the provenance typed.
+    const YAML::Node rn = YAML::Load(resolved);
+    std::ifstream caseIn(casePath);
+    const std::string caseText((std::istreambuf_iterator<char>(caseIn)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(rn["case"].as<std::string>(), caseText);
+    EXPECT_EQ(rn["provenance"]["seed"].as<long long>(), s["seed"].get<long long>());
+    EXPECT_EQ(rn["case_file"].as<std::string>(), fs::absolute(casePath).string());
     // CSV export.
     r = testing::runCli({"export-csv", out});
     ASSERT_EQ(r.exitCode, 0) << r.err;
