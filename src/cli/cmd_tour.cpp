@@ -18,6 +18,7 @@
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/modes_io.hpp"
+#include "src/campaign/studies.hpp"
 #include "controllers/control_config.hpp"
 #include "src/linear/loop_report.hpp"
 #include "src/model/builder.hpp"
@@ -40,6 +41,7 @@ struct TourArgs {
     std::string control;       // "" = control.yaml next to the model
     double windSpeed = 9.0;
     double windDuration = 120.0;
+    double sweepDuration = 30.0;
     bool noRender = false;
 };
 
@@ -53,7 +55,10 @@ struct TourContext {
 std::string fixed(double v, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
+    // A value that rounds to zero is "0.00", not "-0.00".
+    std::string s = buf;
+    if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+    return s;
 }
 
 void stepModel(TourContext& t) {
@@ -261,6 +266,42 @@ void stepScan(TourContext& t) {
                 "[runs/](runs/).\n\n";
 }
 
+std::string readTextFile(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void stepSweep(TourContext& t) {
+    campaign::StudyOptions s;
+    s.modelPath = t.args.model.path;
+    s.controlPath = controlPath(t);
+    s.outDir = (t.dir / "wind_sweep").string();
+    s.quiet = true;
+    s.prune = true;  // the folder is the tour's own: a rerun with other settings replaces its cases
+    campaign::WindSweepOptions w;
+    w.anglesDeg = {0, 90};
+    w.durationS = t.args.sweepDuration;
+    w.settlingS = std::min(5.0, t.args.sweepDuration / 4);
+    const campaign::StudyResult r = campaign::runWindSweep(s, w);
+    t.report << "## 6. A wind sweep (campaign)\n\n"
+             << "`boresight wind sweep` runs the wind cases of a design verification as a campaign: here EL 20, 60 "
+                "and 90 deg x 3.5, 9 and 15 m/s (the budget speeds) x angles of attack 0 and 90 deg, "
+             << fixed(w.durationS, 0) << " s each (a real study uses 1000 s blocks and five angles: the command's "
+                "defaults), run in parallel worker processes, resumable, results in a SQLite database. "
+                "Command: `boresight wind sweep " << t.args.model.path << " --angles 0,90 --duration "
+             << fixed(w.durationS, 0) << " --settling " << fixed(w.settlingS, 1) << " --out wind_sweep`.\n\n";
+    if (r.exitCode != 0) t.report << "**Some cases failed** (exit " << r.exitCode << "); see the report.\n\n";
+    // The budget table of the sweep's report, one heading level down.
+    std::string budget = readTextFile(t.dir / "wind_sweep" / "tables" / "budget.md");
+    if (budget.rfind("## ", 0) == 0) budget = "#" + budget;
+    t.report << budget << "\n"
+             << "![PE against wind speed](wind_sweep/plots/wind_pe_vs_speed.png)\n\n"
+             << "Every table (per elevation and speed, mean and spread over the angles of attack), as markdown, CSV "
+                "and LaTeX: [wind_sweep/report.md](wind_sweep/report.md).\n\n";
+}
+
 void stepRender(TourContext& t) {
     if (t.args.noRender) return;
     try {
@@ -281,14 +322,14 @@ void stepRender(TourContext& t) {
         o.start = 60;
         o.end.reset();
         viz::renderRun(*rm.system, rec, o, (t.dir / "scan_el20_ff.png").string());
-        t.report << "## 6. Animation\n\n"
+        t.report << "## 7. Animation\n\n"
                  << "The scan with feedforward, deformation drawn 300 times larger than it is (rigid motion true to "
                     "scale), 8x real time: [scan_el20_ff.mp4](scan_el20_ff.mp4) (" << st.frames << " frames). "
                     "`boresight render RUN_DIR --out FILE.mp4` renders any run; `boresight render-mode` animates a "
                     "mode shape.\n\n![frame](scan_el20_ff.png)\n\n";
         std::cout << "  rendered " << st.frames << " frames\n";
     } catch (const RunError& e) {
-        t.report << "## 6. Animation\n\nNot rendered: " << e.what() << "\n\n";
+        t.report << "## 7. Animation\n\nNot rendered: " << e.what() << "\n\n";
         std::cout << "  animation skipped: " << e.what() << "\n";
     }
 }
@@ -307,6 +348,7 @@ void run(const TourArgs& a) {
         {"control", stepControl},
         {"wind", stepWind},
         {"scan", stepScan},
+        {"sweep", stepSweep},
         {"render", stepRender},
     };
     for (const auto& [name, step] : steps) {
@@ -332,6 +374,9 @@ CommandRegistrar reg(10, [](CLI::App& app) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--wind-duration", args->windDuration, "Simulated length of the wind case, s (default 120)")
         ->check(CLI::Range(30.0, 1e5));
+    cmd->add_option("--sweep-duration", args->sweepDuration,
+                    "Simulated length of each case of the wind sweep, s (default 30)")
+        ->check(CLI::PositiveNumber);
     cmd->add_flag("--no-render", args->noRender, "Skip the animation (machines without EGL/OpenGL)");
     cmd->callback([args]() { run(*args); });
 });
