@@ -104,14 +104,14 @@ std::string selfExecutable() {
     return p.string();
 }
 
-CaseResult executeCase(const CaseTask& task, const std::string& workerLabel) {
+CaseResult executeCase(const CaseTask& task, const std::string& workerLabel, sim::ModelCache* cache) {
     CaseResult r;
     r.worker = workerLabel;
     r.host = hostName();
     const auto t0 = std::chrono::steady_clock::now();
     try {
         sim::CaseSpec c = parseCaseText(task.caseYaml, task.label, task.baseDir);
-        const sim::CaseRun run = sim::runCase(c);
+        const sim::CaseRun run = sim::runCase(c, {}, cache);
         r.summary = sim::summaryJson(c, run.result);
         r.runStatus = run.result.status;
         r.error = run.result.error;
@@ -143,11 +143,12 @@ int workerLoop(int inFd, int outFd, const std::string& workerLabel) {
     char* line = nullptr;
     std::size_t cap = 0;
     int code = kExitOk;
+    sim::ModelCache cache;  // one immutable model (and controller file) per worker, parsed once
     while (::getline(&line, &cap, in) > 0) {
         CaseResult r;
         try {
             const CaseTask task = CaseTask::fromJson(nlohmann::json::parse(line));
-            r = executeCase(task, workerLabel);
+            r = executeCase(task, workerLabel, &cache);
         } catch (const std::exception& e) {
             r.runStatus = "error";
             r.error = std::string("worker: bad task message: ") + e.what();

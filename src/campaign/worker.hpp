@@ -16,6 +16,10 @@
 
 #include "src/campaign/database.hpp"
 
+namespace boresight::sim {
+class ModelCache;
+}
+
 namespace boresight::campaign {
 
 /// One case to run.
@@ -39,8 +43,9 @@ CaseResult resultFromJson(const nlohmann::json& j);
 /// text, sim::runCase, write the run directory (also for a diverged run, with
 /// its partial time series). Never throws: input errors, run errors and other
 /// exceptions come back as runStatus input-error / failed / error with the
-/// message.
-CaseResult executeCase(const CaseTask& task, const std::string& workerLabel);
+/// message. `cache` (optional): models and controller files read by earlier
+/// cases of this process (a worker keeps one for all its cases).
+CaseResult executeCase(const CaseTask& task, const std::string& workerLabel, sim::ModelCache* cache = nullptr);
 
 /// The worker loop: tasks from `inFd`, results to `outFd`, until `inFd` is
 /// closed. Returns the process exit code.

@@ -10,13 +10,62 @@
 
 namespace boresight::sim {
 
-CaseRun runCase(const CaseSpec& c, const ProgressCallback& progress) {
-    CaseRun out;
-    out.provenance = collectProvenance(c);
+namespace {
+
+/// "size:mtime" of a file, "" if it cannot be read (then nothing is cached).
+std::string fileStamp(const std::string& path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) return "";
+    const auto time = std::filesystem::last_write_time(path, ec);
+    if (ec) return "";
+    return std::to_string(size) + ":" + std::to_string(time.time_since_epoch().count());
+}
+
+model::ModelSpec loadCaseModel(const CaseSpec& c) {
     model::ParseOptions po;
     for (const auto& o : c.overrides) po.overrides.push_back(model::parseOverride(o, c.file + ": overrides"));
-    const model::ModelSpec spec = model::loadModelSpec(c.modelPath, po);
-    control::ControlConfig control = control::loadControlConfig(c.controlPath);
+    return model::loadModelSpec(c.modelPath, po);
+}
+
+}  // namespace
+
+std::shared_ptr<const model::ModelSpec> ModelCache::model(const CaseSpec& c) {
+    std::string key = c.modelPath;
+    for (const auto& o : c.overrides) key += '\n' + o;
+    const std::string stamp = fileStamp(c.modelPath);
+    auto it = models_.find(key);
+    if (!stamp.empty() && it != models_.end() && it->second.stamp == stamp) {
+        ++hits_;
+        return it->second.value;
+    }
+    ++misses_;
+    auto spec = std::make_shared<const model::ModelSpec>(loadCaseModel(c));
+    if (!stamp.empty()) models_[key] = {stamp, spec};
+    return spec;
+}
+
+std::shared_ptr<const control::ControlConfig> ModelCache::control(const std::string& path) {
+    const std::string stamp = fileStamp(path);
+    auto it = controls_.find(path);
+    if (!stamp.empty() && it != controls_.end() && it->second.stamp == stamp) {
+        ++hits_;
+        return it->second.value;
+    }
+    ++misses_;
+    auto cfg = std::make_shared<const control::ControlConfig>(control::loadControlConfig(path));
+    if (!stamp.empty()) controls_[path] = {stamp, cfg};
+    return cfg;
+}
+
+CaseRun runCase(const CaseSpec& c, const ProgressCallback& progress, ModelCache* cache) {
+    CaseRun out;
+    out.provenance = collectProvenance(c);
+    std::shared_ptr<const model::ModelSpec> specPtr =
+        cache ? cache->model(c) : std::make_shared<const model::ModelSpec>(loadCaseModel(c));
+    const model::ModelSpec& spec = *specPtr;
+    control::ControlConfig control =
+        cache ? *cache->control(c.controlPath) : control::loadControlConfig(c.controlPath);
     SimulationInputs inputs;
     CaseSpec run = c;
     if (c.scan) {

@@ -2,16 +2,48 @@
 // Run a loaded case end to end: model (with the case's overrides), controller
 // file, excitation modules, simulation, provenance. Shared by `boresight run`,
 // campaigns and the tour.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/control_config.hpp"
 #include "src/sim/run_output.hpp"
 #include "src/sim/simulation.hpp"
 
 namespace boresight::sim {
+
+/// Parsed, validated models and controller files kept for the cases a process
+/// runs one after another (a campaign worker): a case whose model file (same
+/// path, size and modification time) and overrides, or controller file, were
+/// read before reuses the immutable copy instead of parsing again. The
+/// Simbody system is still built per case: its force elements (wind loads)
+/// belong to the case.
+class ModelCache {
+public:
+    std::shared_ptr<const model::ModelSpec> model(const CaseSpec& c);
+    std::shared_ptr<const control::ControlConfig> control(const std::string& path);
+    long hits() const { return hits_; }
+    long misses() const { return misses_; }
+
+private:
+    template <class T>
+    struct Entry {
+        std::string stamp;  // size and modification time of the file when it was read
+        std::shared_ptr<const T> value;
+    };
+    std::map<std::string, Entry<model::ModelSpec>> models_;       // key: path + overrides
+    std::map<std::string, Entry<control::ControlConfig>> controls_;  // key: path
+    long hits_ = 0, misses_ = 0;
+};
 
 struct CaseRun {
     RunResult result;
     Provenance provenance;
 };
 
-CaseRun runCase(const CaseSpec& c, const ProgressCallback& progress = {});
+/// `cache` (optional) supplies the model and controller file when they were
+/// read before.
+CaseRun runCase(const CaseSpec& c, const ProgressCallback& progress = {}, ModelCache* cache = nullptr);
 
 }  // namespace boresight::sim

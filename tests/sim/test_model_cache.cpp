@@ -1,0 +1,75 @@
+// The per-process model cache of campaign workers: a case reuses the parsed
+// model only when the file and the overrides are the same, an edited file is
+// read again, and a run with the cache gives the same numbers as without.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "src/sim/run_case.hpp"
+#include "support/test_util.hpp"
+
+namespace fs = std::filesystem;
+using namespace boresight;
+
+namespace {
+
+sim::CaseSpec caseFor(const boresight::testing::TempDir& dir, const std::string& model, const std::string& extra = "") {
+    const fs::path p = dir.write("case.yaml", "name: cached\nmodel: " + model +
+                                                  "\npose: {azimuth_deg: 0, elevation_deg: 45}\nduration_s: 0.5\n"
+                                                  "settling_s: 0.1\noutput: {frames_hz: 0}\n" + extra);
+    return sim::loadCase(p.string());
+}
+
+}  // namespace
+
+TEST(ModelCache, ReusesAModelOnlyForTheSameFileAndOverrides) {
+    boresight::testing::TempDir dir;
+    const fs::path model = dir / "mini.urdf";
+    fs::copy_file(boresight::testing::sourcePath("models/mini/mini.urdf"), model);
+    fs::copy_file(boresight::testing::sourcePath("models/mini/control.yaml"), dir / "control.yaml");
+    sim::ModelCache cache;
+    const sim::CaseSpec a = caseFor(dir, model.string());
+    auto m1 = cache.model(a);
+    auto m2 = cache.model(a);
+    EXPECT_EQ(m1.get(), m2.get());
+    EXPECT_EQ(cache.hits(), 1);
+
+    // Other overrides: another model.
+    const sim::CaseSpec b = caseFor(dir, model.string(), "overrides: [\"bs:drive[az]@damping=1e6\"]\n");
+    auto m3 = cache.model(b);
+    EXPECT_NE(m3.get(), m1.get());
+    EXPECT_EQ(cache.misses(), 2);
+
+    // The file edited (a new modification time): read again.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    {
+        std::ofstream out(model, std::ios::app);
+        out << "\n<!-- edited -->\n";
+    }
+    fs::last_write_time(model, fs::file_time_type::clock::now());
+    auto m4 = cache.model(a);
+    EXPECT_NE(m4.get(), m1.get());
+    EXPECT_EQ(cache.misses(), 3);
+}
+
+TEST(ModelCache, ARunWithTheCacheEqualsOneWithout) {
+    boresight::testing::TempDir dir;
+    const sim::CaseSpec c =
+        caseFor(dir, boresight::testing::sourcePath("models/atlast50/atlast50.urdf"),
+                "excitation:\n  - {type: torque_step, link: m2_unit, axis: [0, 0, 1], torque_nm: 2e5, time_s: 0.2}\n");
+    sim::ModelCache cache;
+    const sim::CaseRun first = sim::runCase(c, {}, &cache);
+    const sim::CaseRun cached = sim::runCase(c, {}, &cache);
+    const sim::CaseRun plain = sim::runCase(c);
+    EXPECT_EQ(cache.hits(), 2);  // the model and the controller file of the second run
+    for (const sim::CaseRun* r : {&cached, &plain}) {
+        ASSERT_EQ(r->result.status, "ok");
+        EXPECT_EQ(r->result.total.xel.dynamic, first.result.total.xel.dynamic);
+        EXPECT_EQ(r->result.total.el.dynamic, first.result.total.el.dynamic);
+        EXPECT_EQ(r->result.control.el.dynamic, first.result.control.el.dynamic);
+    }
+    EXPECT_GT(first.result.total.xel.dynamic, 0);
+}
