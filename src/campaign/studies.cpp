@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "src/campaign/executor.hpp"
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
@@ -44,14 +46,11 @@ std::string list(const std::vector<double>& v) {
     return s + "]";
 }
 
-/// A YAML double-quoted scalar.
+/// A YAML double-quoted scalar (escapes by yaml-cpp).
 std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
+    YAML::Emitter e;
+    e << YAML::DoubleQuoted << s;
+    return e.c_str();
 }
 
 void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit) {
