@@ -37,7 +37,7 @@ sweeps:
     base:
       type: scan
       duration_s: 60
-      settling_s: 0
+      settling_s: 7                 # statistics after the ramp-in (6.56 s)
       scan:
         pattern: lissajous_daisy
         amplitude_xel_deg: 5

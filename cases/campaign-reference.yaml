@@ -40,7 +40,7 @@ sweeps:
     base:
       type: scan
       # no duration_s: the run lasts the whole pattern (12 repetitions of 29.62 s plus two 6.56 s ramps, 362 s)
-      settling_s: 0
+      settling_s: 7                 # statistics after the ramp-in (6.56 s), as cases/scan-lissajous-daisy-el20.yaml and `scan sweep`
       scan:
         pattern: lissajous_daisy
         amplitude_xel_deg: 5
