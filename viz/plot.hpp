@@ -40,6 +40,7 @@ struct Panel {
     std::vector<Series> series;
     std::vector<Marker> markers;
     std::string legendPosition = "top right";  // gnuplot key position words
+    double topHeadroom = 0;                // empty space above the data, fraction of the plot height (room for an inside legend)
 };
 
 /// Panels are stacked vertically and share the width.

@@ -59,6 +59,7 @@ void plotTrace(const Trace& tr, const std::string& title, const std::string& bas
             p.series.push_back(s);
         }
         p.legendPosition = "top left";
+        p.topHeadroom = 0.4;  // the legend sits above the curves
         fig.panels.push_back(p);
     }
     writeFigure(fig, basePath);
