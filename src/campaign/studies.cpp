@@ -139,6 +139,13 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
     const fs::path out = fs::absolute(s.outDir);
     const fs::path cdir = out / "campaign";
     const std::string label = (fs::path(s.outDir) / "campaign" / "sweep.yaml").string();
+    // Never write report.md and tables into a folder that holds something else.
+    std::error_code ec;
+    if (fs::exists(out, ec) &&
+        (!fs::is_directory(out, ec) || (!fs::is_empty(out, ec) && !fs::exists(databasePath(cdir), ec))))
+        throw InputError(s.outDir, "",
+                         "is not a sweep folder (it holds other files and no campaign/campaign.sqlite); give a new "
+                         "or empty folder, or the folder of an earlier run of this sweep");
     Sweep sw = parseSweep(sweepText, label, cdir.string());  // every path in the text is absolute
     resolveScanDurations(sw);
 

@@ -228,6 +228,16 @@ TEST(StudySweeps, ScanSweepWritesTheDecompositionTheTimePlotsAndAgreesWithTheRun
     EXPECT_NE(mixed.err.find("--prune"), std::string::npos) << mixed.err;
 }
 
+TEST(StudySweeps, AFolderHoldingOtherFilesIsNotWrittenInto) {
+    TempDir dir;
+    dir.write("mine/report.md", "my notes\n");
+    const CliResult r = runCli({"scan", "sweep", kModel, "--elevations", "20", "--duration", "5", "--settling", "1",
+                                "--quiet", "--out", (dir / "mine").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("not a sweep folder"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(dir / "mine" / "report.md"), "my notes\n");
+}
+
 TEST(StudySweeps, AScanSweepAboveTheFeasibleElevationIsRefusedBeforeRunning) {
     TempDir dir;
     const CliResult r = runCli({"scan", "sweep", kModel, "--elevations", "20,50", "--duration", "5", "--settling", "1", "--quiet", "--out",
