@@ -41,7 +41,10 @@ std::shared_ptr<const model::ModelSpec> ModelCache::model(const CaseSpec& c) {
     }
     ++misses_;
     auto spec = std::make_shared<const model::ModelSpec>(loadCaseModel(c));
-    if (!stamp.empty()) models_[key] = {stamp, spec};
+    if (!stamp.empty()) {
+        if (models_.size() >= kMaxModels) models_.clear();  // an override sweep: each model once, memory bounded
+        models_[key] = {stamp, spec};
+    }
     return spec;
 }
 
@@ -54,7 +57,10 @@ std::shared_ptr<const control::ControlConfig> ModelCache::control(const std::str
     }
     ++misses_;
     auto cfg = std::make_shared<const control::ControlConfig>(control::loadControlConfig(path));
-    if (!stamp.empty()) controls_[path] = {stamp, cfg};
+    if (!stamp.empty()) {
+        if (controls_.size() >= kMaxModels) controls_.clear();
+        controls_[path] = {stamp, cfg};
+    }
     return cfg;
 }
 

@@ -35,6 +35,7 @@ private:
     std::map<std::string, Entry<model::ModelSpec>> models_;       // key: path + overrides
     std::map<std::string, Entry<control::ControlConfig>> controls_;  // key: path
     long hits_ = 0, misses_ = 0;
+    static constexpr std::size_t kMaxModels = 16;  // entries kept; more distinct models start the cache afresh
 };
 
 struct CaseRun {
