@@ -31,31 +31,16 @@
 #include "viz/render_run.hpp"
 #include "viz/renderer.hpp"
 
+#include "bench/machine.hpp"
+
 namespace fs = std::filesystem;
 using namespace boresight;
 
 namespace {
 
-std::string loadAverage() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
-}
-
-std::string cpuModel() {
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) {
-            const auto colon = line.find(':');
-            return colon == std::string::npos ? line : line.substr(colon + 2);
-        }
-    return "unknown";
-}
-
-double seconds(std::chrono::steady_clock::time_point a) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-}
+using bench::cpuModel;
+using bench::loadAverage;
+using bench::seconds;
 
 struct Setting {
     const char* name;
