@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -28,7 +29,7 @@ std::string num(double v) {
     char b[40];
     for (int digits = 6; digits <= 17; ++digits) {
         std::snprintf(b, sizeof b, "%.*g", digits, v);
-        if (std::stod(b) == v) break;
+        if (std::strtod(b, nullptr) == v) break;  // strtod: no exception for subnormals
     }
     return b;
 }
@@ -53,15 +54,34 @@ std::string quoted(const std::string& s) {
     return e.c_str();
 }
 
-void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit) {
+/// Values in [lo, hi], at least `separation` apart (the report puts values
+/// closer than its tolerances into one row); with `period` > 0 the distance is
+/// taken modulo the period (angles: 0 and 360 are the same angle).
+void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit,
+               double separation, double period = 0) {
     if (v.empty()) throw InputError(option, "", "give at least one value");
-    std::set<double> seen;
-    for (double x : v) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const double x = v[i];
         if (!std::isfinite(x) || x < lo || x > hi)
             throw InputError(option, "", num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
                                              "] " + unit);
-        if (!seen.insert(x).second) throw InputError(option, "", num(x) + " is given twice");
+        for (std::size_t k = 0; k < i; ++k) {
+            double d = std::fabs(x - v[k]);
+            if (period > 0) d = std::fmod(d, period), d = std::min(d, period - d);
+            if (d < separation)
+                throw InputError(option, "",
+                                 num(x) + " and " + num(v[k]) + " are " +
+                                     (d == 0 ? std::string("the same value") + (period > 0 && x != v[k] ? " (modulo " + num(period) + ")" : "")
+                                             : "closer than " + num(separation) + " " + unit) +
+                                     ": the tables would put them in one row; give each value once");
+        }
     }
+}
+
+void checkFinite(double v, const std::string& option, double lo, double hi, const char* unit) {
+    if (!std::isfinite(v) || v < lo || v > hi)
+        throw InputError(option, "", num(v) + " is out of range: give a value in [" + num(lo) + ", " + num(hi) + "] " +
+                                         unit);
 }
 
 std::string absolutePath(const std::string& p, const std::string& option) {
@@ -155,6 +175,13 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
         if (!errors[i].empty()) throw InputError("", "", "case " + sw.cases[i].name + " cannot run: " + errors[i]);
 
     // An earlier, different sweep in the same folder would be mixed into the tables.
+    if (fs::exists(databasePath(cdir))) {
+        Database db(databasePath(cdir).string(), true);
+        const std::string held = db.getMeta("campaign").value_or("");
+        if (held != sw.name)
+            throw InputError(s.outDir, "",
+                             "holds the campaign '" + held + "', not a " + sw.name + "; give another --out");
+    }
     if (fs::exists(databasePath(cdir)) && !s.prune) {
         Database db(databasePath(cdir).string(), true);
         std::set<std::string> ids;
@@ -202,24 +229,31 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     while (std::getline(ss, item, ',')) {
         std::size_t used = 0;
         double x = 0;
-        try {
-            x = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
+        const bool decimal = item.find_first_not_of("0123456789+-.eE \t") == std::string::npos;  // no hex, inf, nan
+        char* end = nullptr;
+        x = std::strtod(item.c_str(), &end);  // subnormals are numbers too (std::stod would throw)
+        used = static_cast<std::size_t>(end - item.c_str());
         while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-        if (item.empty() || used != item.size() || !std::isfinite(x))
+        if (!decimal || item.empty() || used != item.size() || !std::isfinite(x))
             throw InputError(option, "", "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
         v.push_back(x);
     }
     if (v.empty()) throw InputError(option, "", "give at least one value");
+    if (!text.empty() && text.back() == ',') throw InputError(option, "", "a value is missing after the last comma");
     return v;
 }
 
 std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
-    checkList(w.elevationsDeg, "--elevations", 0, 90, "deg");
-    checkList(w.speedsMs, "--speeds", 0.1, 100, "m/s");
-    checkList(w.anglesDeg, "--angles", -360, 360, "deg");
+    checkList(w.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
+    checkList(w.speedsMs, "--speeds", 0.1, 100, "m/s", 0.05);
+    checkList(w.anglesDeg, "--angles", -360, 360, "deg", 0.01, 360);
+    checkFinite(w.azimuthDeg, "--azimuth", -360, 360, "deg");
+    checkFinite(w.budgetElevationDeg, "--budget-elevation", 0, 90, "deg");
+    if (std::none_of(w.elevationsDeg.begin(), w.elevationsDeg.end(),
+                     [&](double e) { return std::fabs(e - w.budgetElevationDeg) <= 0.01; }))
+        throw InputError("--budget-elevation", "",
+                         num(w.budgetElevationDeg) + " deg is not one of --elevations (" + prose(w.elevationsDeg) +
+                             "): the budget table needs cases there");
     if (!(w.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
     if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
         throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
@@ -248,7 +282,9 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
 }
 
 std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o) {
-    checkList(o.elevationsDeg, "--elevations", 0, 90, "deg");
+    checkList(o.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
+    checkFinite(o.azimuthDeg, "--azimuth", -360, 360, "deg");
+    checkFinite(o.plotElevationDeg, "--plot-elevation", 0, 90, "deg");
     if (o.durationS && !(*o.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
     if (!(o.settlingS >= 0) || (o.durationS && o.settlingS >= *o.durationS))
         throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" +

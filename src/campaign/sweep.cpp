@@ -887,6 +887,18 @@ std::string CaseChecker::check(const Sweep& sweep, const SweepCase& c, double* d
             }
         }
         control::loadControlConfig(cs.controlPath);
+        // The pose within the drive joints' limits (scans check their whole range below).
+        if (!cs.scan) {
+            for (const char* axis : {"az", "el"}) {
+                const model::JointSpec* j = spec->driveJoint(axis);
+                const double angle = std::string(axis) == "az" ? cs.azimuth : cs.elevation;
+                if (j && j->hasLimits && (angle < j->lower - 1e-12 || angle > j->upper + 1e-12))
+                    throw InputError(cs.file, std::string("pose.") + (std::string(axis) == "az" ? "azimuth" : "elevation") + "_deg",
+                                     formatNumber(angle * 180 / M_PI) + " deg is outside the limits [" +
+                                         formatNumber(j->lower * 180 / M_PI) + ", " + formatNumber(j->upper * 180 / M_PI) +
+                                         "] deg of the " + axis + " joint '" + j->name + "' of " + spec->file);
+            }
+        }
         double duration = cs.durationS;
         if (cs.scan) {
             const sim::ScanCase sc = sim::makeScanCase(cs, *spec);

@@ -145,10 +145,13 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     sweep->add_option("--azimuth", w->scan.azimuthDeg, "Azimuth of the scan centre, deg (default 0)");
     sweep->add_option("--plot-elevation", w->scan.plotElevationDeg,
                       "Time plots at the simulated elevation nearest this, deg (default 20)");
-    sweep->callback([w]() {
+    sweep->callback([w, sweep]() {
         resolveStudyArgs(w->study);
         w->scan.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
-        if (w->duration > 0) w->scan.durationS = w->duration;
+        if (sweep->count("--duration")) {
+            if (!(w->duration > 0)) throw InputError("--duration", "", "must be a positive number of seconds");
+            w->scan.durationS = w->duration;
+        }
         finishStudy(campaign::runScanSweep(w->study.options, w->scan), w->study.options.outDir);
     });
 });

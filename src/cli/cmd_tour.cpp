@@ -50,6 +50,7 @@ struct TourContext {
     model::ModelSpec spec;
     fs::path dir;
     std::ostringstream report;  // tour/README.md
+    bool interrupted = false;   // Ctrl-C in a step that catches it (the campaign): the tour stops there
 };
 
 std::string fixed(double v, int digits) {
@@ -285,6 +286,10 @@ void stepSweep(TourContext& t) {
     w.durationS = t.args.sweepDuration;
     w.settlingS = std::min(5.0, t.args.sweepDuration / 4);
     const campaign::StudyResult r = campaign::runWindSweep(s, w);
+    if (r.exitCode == 130) {
+        t.interrupted = true;
+        return;
+    }
     t.report << "## 6. A wind sweep (campaign)\n\n"
              << "`boresight wind sweep` runs the wind cases of a design verification as a campaign: here EL 20, 60 "
                 "and 90 deg x 3.5, 9 and 15 m/s (the budget speeds) x angles of attack 0 and 90 deg, "
@@ -354,6 +359,14 @@ void run(const TourArgs& a) {
     for (const auto& [name, step] : steps) {
         std::cout << "tour: " << name << "\n";
         step(t);
+        if (t.interrupted) {
+            t.report << "---\nTour interrupted during the " << name << " step; rerun the same command to finish "
+                     << "(the campaign's done cases are kept).\n";
+            writeFileAtomic(t.dir / "README.md", t.report.str());
+            std::cerr << "boresight: tour interrupted during the " << name << " step; rerun the same command to finish\n";
+            exitCode() = 130;
+            return;
+        }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.report << "---\nTour finished in " << fixed(wall, 1) << " s.\n";

@@ -227,12 +227,12 @@ CommandRegistrar reg(60, [](CLI::App& app) {
                       "Allocations SPEED:ARCSEC,... for the budget table (default 3.5:0.30,9:2.0,15:5.5)");
     sweep->add_option("--budget-elevation", w->wind.budgetElevationDeg,
                       "Elevation of the budget comparison, deg (default 20)");
-    sweep->callback([w]() {
+    sweep->callback([w, sweep]() {
         resolveStudyArgs(w->study);
         w->wind.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
         w->wind.speedsMs = campaign::parseNumberList(w->speeds, "--speeds");
         w->wind.anglesDeg = campaign::parseNumberList(w->angles, "--angles");
-        if (!w->budget.empty()) w->wind.budget = campaign::parseBudget(w->budget);
+        if (sweep->count("--budget")) w->wind.budget = campaign::parseBudget(w->budget);
         finishStudy(campaign::runWindSweep(w->study.options, w->wind), w->study.options.outDir);
     });
 });

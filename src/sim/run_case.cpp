@@ -12,16 +12,6 @@ namespace boresight::sim {
 
 namespace {
 
-/// "size:mtime" of a file, "" if it cannot be read (then nothing is cached).
-std::string fileStamp(const std::string& path) {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec) return "";
-    const auto time = std::filesystem::last_write_time(path, ec);
-    if (ec) return "";
-    return std::to_string(size) + ":" + std::to_string(time.time_since_epoch().count());
-}
-
 model::ModelSpec loadCaseModel(const CaseSpec& c) {
     model::ParseOptions po;
     for (const auto& o : c.overrides) po.overrides.push_back(model::parseOverride(o, c.file + ": overrides"));
@@ -30,10 +20,9 @@ model::ModelSpec loadCaseModel(const CaseSpec& c) {
 
 }  // namespace
 
-std::shared_ptr<const model::ModelSpec> ModelCache::model(const CaseSpec& c) {
+std::shared_ptr<const model::ModelSpec> ModelCache::model(const CaseSpec& c, const std::string& stamp) {
     std::string key = c.modelPath;
     for (const auto& o : c.overrides) key += '\n' + o;
-    const std::string stamp = fileStamp(c.modelPath);
     auto it = models_.find(key);
     if (!stamp.empty() && it != models_.end() && it->second.stamp == stamp) {
         ++hits_;
@@ -48,8 +37,7 @@ std::shared_ptr<const model::ModelSpec> ModelCache::model(const CaseSpec& c) {
     return spec;
 }
 
-std::shared_ptr<const control::ControlConfig> ModelCache::control(const std::string& path) {
-    const std::string stamp = fileStamp(path);
+std::shared_ptr<const control::ControlConfig> ModelCache::control(const std::string& path, const std::string& stamp) {
     auto it = controls_.find(path);
     if (!stamp.empty() && it != controls_.end() && it->second.stamp == stamp) {
         ++hits_;
@@ -68,10 +56,10 @@ CaseRun runCase(const CaseSpec& c, const ProgressCallback& progress, ModelCache*
     CaseRun out;
     out.provenance = collectProvenance(c);
     std::shared_ptr<const model::ModelSpec> specPtr =
-        cache ? cache->model(c) : std::make_shared<const model::ModelSpec>(loadCaseModel(c));
+        cache ? cache->model(c, out.provenance.modelSha256) : std::make_shared<const model::ModelSpec>(loadCaseModel(c));
     const model::ModelSpec& spec = *specPtr;
     control::ControlConfig control =
-        cache ? *cache->control(c.controlPath) : control::loadControlConfig(c.controlPath);
+        cache ? *cache->control(c.controlPath, out.provenance.controlSha256) : control::loadControlConfig(c.controlPath);
     SimulationInputs inputs;
     CaseSpec run = c;
     if (c.scan) {

@@ -15,21 +15,22 @@ namespace boresight::sim {
 
 /// Parsed, validated models and controller files kept for the cases a process
 /// runs one after another (a campaign worker): a case whose model file (same
-/// path, size and modification time) and overrides, or controller file, were
-/// read before reuses the immutable copy instead of parsing again. The
-/// Simbody system is still built per case: its force elements (wind loads)
-/// belong to the case.
+/// path and SHA-256 of the content, the hash the run's provenance records) and
+/// overrides, or controller file, were read before reuses the immutable copy
+/// instead of parsing again. The Simbody system is still built per case: its
+/// force elements (wind loads) belong to the case.
 class ModelCache {
 public:
-    std::shared_ptr<const model::ModelSpec> model(const CaseSpec& c);
-    std::shared_ptr<const control::ControlConfig> control(const std::string& path);
+    /// `sha256`: of the model file's content as it is now.
+    std::shared_ptr<const model::ModelSpec> model(const CaseSpec& c, const std::string& sha256);
+    std::shared_ptr<const control::ControlConfig> control(const std::string& path, const std::string& sha256);
     long hits() const { return hits_; }
     long misses() const { return misses_; }
 
 private:
     template <class T>
     struct Entry {
-        std::string stamp;  // size and modification time of the file when it was read
+        std::string stamp;  // SHA-256 of the file's content when it was read
         std::shared_ptr<const T> value;
     };
     std::map<std::string, Entry<model::ModelSpec>> models_;       // key: path + overrides

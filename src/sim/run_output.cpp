@@ -173,7 +173,19 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
     writeTimeseries((tmp / "timeseries.h5").string(), c, r);
 
     // Emitted by yaml-cpp, so paths and host names with quotes, colons or
-    // non-ASCII characters stay valid YAML; the case text as a literal block.
+    // non-ASCII characters stay valid YAML. The case text as a literal block
+    // when that reads back as exactly the text (not for a first line that is
+    // indented, CRLF line ends or several trailing newlines), else as a
+    // double-quoted string, which is always exact.
+    const bool literal = [&] {
+        try {
+            YAML::Emitter t;
+            t << YAML::BeginMap << YAML::Key << "case" << YAML::Value << YAML::Literal << c.yamlText << YAML::EndMap;
+            return t.good() && YAML::Load(t.c_str())["case"].as<std::string>() == c.yamlText;
+        } catch (const YAML::Exception&) {
+            return false;
+        }
+    }();
     YAML::Emitter y;
     y << YAML::BeginMap;
     y << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
@@ -191,7 +203,7 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
     y << YAML::Key << "status" << YAML::Value << YAML::DoubleQuoted << r.status;
     y << YAML::EndMap;
     y << YAML::Key << "case_file" << YAML::Value << YAML::DoubleQuoted << fs::absolute(c.file).string();
-    y << YAML::Key << "case" << YAML::Value << YAML::Literal << c.yamlText;
+    y << YAML::Key << "case" << YAML::Value << (literal ? YAML::Literal : YAML::DoubleQuoted) << c.yamlText;
     y << YAML::EndMap;
     std::ostringstream resolved;
     resolved << "# Resolved case written by boresight " << p.version << " (" << p.gitCommit << ")\n"

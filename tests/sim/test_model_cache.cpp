@@ -3,11 +3,12 @@
 // read again, and a run with the cache gives the same numbers as without.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
+#include <iterator>
+#include <string>
 
+#include "src/common/atomic_file.hpp"
 #include "src/sim/run_case.hpp"
 #include "support/test_util.hpp"
 
@@ -32,25 +33,35 @@ TEST(ModelCache, ReusesAModelOnlyForTheSameFileAndOverrides) {
     fs::copy_file(boresight::testing::sourcePath("models/mini/control.yaml"), dir / "control.yaml");
     sim::ModelCache cache;
     const sim::CaseSpec a = caseFor(dir, model.string());
-    auto m1 = cache.model(a);
-    auto m2 = cache.model(a);
+    auto sha = [&] { return sha256File(model); };
+    auto m1 = cache.model(a, sha());
+    auto m2 = cache.model(a, sha());
     EXPECT_EQ(m1.get(), m2.get());
     EXPECT_EQ(cache.hits(), 1);
 
     // Other overrides: another model.
     const sim::CaseSpec b = caseFor(dir, model.string(), "overrides: [\"bs:drive[az]@damping=1e6\"]\n");
-    auto m3 = cache.model(b);
+    auto m3 = cache.model(b, sha());
     EXPECT_NE(m3.get(), m1.get());
     EXPECT_EQ(cache.misses(), 2);
 
-    // The file edited (a new modification time): read again.
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // The file replaced by one of the same size and modification time (cp -p,
+    // rsync -a): the content decides, so it is read again.
+    const auto mtime = fs::last_write_time(model);
+    std::string text;
     {
-        std::ofstream out(model, std::ios::app);
-        out << "\n<!-- edited -->\n";
+        std::ifstream in(model);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
-    fs::last_write_time(model, fs::file_time_type::clock::now());
-    auto m4 = cache.model(a);
+    const std::size_t at = text.find("damping=\"2e5\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 14, "damping=\"3e5\"");
+    {
+        std::ofstream out(model, std::ios::trunc);
+        out << text;
+    }
+    fs::last_write_time(model, mtime);
+    auto m4 = cache.model(a, sha());
     EXPECT_NE(m4.get(), m1.get());
     EXPECT_EQ(cache.misses(), 3);
 }

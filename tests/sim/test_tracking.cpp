@@ -157,6 +157,22 @@ TEST(Tracking, DivergenceIsReportedWithTimeAndSignalAndKeepsThePartialSeries) {
     EXPECT_GT(r.recording.samples(), 10u);
 }
 
+TEST(RunCommand, TheResolvedCaseReadsBackAsTheCaseTextWhateverItsLayout) {
+    // An indented first line, CRLF line ends and no final newline: the case
+    // text in case.resolved.yaml still reads back exactly, and render accepts the run.
+    testing::TempDir dir;
+    const std::string text = "   # an indented comment first\r\nname: odd\r\nmodel: " +
+                             testing::sourcePath("models/atlast50/atlast50.urdf") +
+                             "\r\npose: {azimuth_deg: 0, elevation_deg: 45}\r\nduration_s: 0.2\r\nsettling_s: 0";
+    const std::string casePath = dir.write("odd.yaml", text).string();
+    const std::string out = (dir / "run").string();
+    testing::CliResult r = testing::runCli({"run", casePath, "--out", out, "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const YAML::Node rn = YAML::LoadFile(out + "/case.resolved.yaml");
+    EXPECT_EQ(rn["case"].as<std::string>(), text);
+    EXPECT_EQ(rn["provenance"]["status"].as<std::string>(), "ok");
+}
+
 TEST(RunCommand, WritesTheRunDirectoryAndSummary) {
     testing::TempDir dir;
     const std::string casePath = dir.write("track.yaml", "name: track\nmodel: " +
