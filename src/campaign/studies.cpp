@@ -248,12 +248,14 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
     checkList(w.speedsMs, "--speeds", 0.1, 100, "m/s", 0.05);
     checkList(w.anglesDeg, "--angles", -360, 360, "deg", 0.01, 360);
     checkFinite(w.azimuthDeg, "--azimuth", -360, 360, "deg");
-    checkFinite(w.budgetElevationDeg, "--budget-elevation", 0, 90, "deg");
-    if (std::none_of(w.elevationsDeg.begin(), w.elevationsDeg.end(),
-                     [&](double e) { return std::fabs(e - w.budgetElevationDeg) <= 0.01; }))
-        throw InputError("--budget-elevation", "",
-                         num(w.budgetElevationDeg) + " deg is not one of --elevations (" + prose(w.elevationsDeg) +
-                             "): the budget table needs cases there");
+    if (w.budgetElevationDeg) {
+        checkFinite(*w.budgetElevationDeg, "--budget-elevation", 0, 90, "deg");
+        if (std::none_of(w.elevationsDeg.begin(), w.elevationsDeg.end(),
+                         [&](double e) { return std::fabs(e - *w.budgetElevationDeg) <= 0.01; }))
+            throw InputError("--budget-elevation", "",
+                             num(*w.budgetElevationDeg) + " deg is not one of --elevations (" + prose(w.elevationsDeg) +
+                                 "): the budget table needs cases there");
+    }
     if (!(w.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
     if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
         throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
@@ -376,7 +378,7 @@ StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w) {
     const std::string text = windSweepText(s, w);
     ReportOptions ro;
     ro.budget = w.budget;
-    ro.budgetElevationDeg = w.budgetElevationDeg;
+    ro.budgetElevationDeg = w.budgetElevationDeg.value_or(20.0);
     return runStudy(text, s, ro, [&](const std::vector<CaseRow>& rows, ReportOptions& r) {
         std::ostringstream md;
         md << "## Wind sweep\n\nTracking at EL " << prose(w.elevationsDeg) << " deg, azimuth " << num(w.azimuthDeg)

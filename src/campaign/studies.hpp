@@ -38,7 +38,10 @@ struct WindSweepOptions {
     std::string spectrum = "kaimal";
     long long seed = 1;
     std::vector<BudgetPoint> budget = defaultBudget();
-    double budgetElevationDeg = 20;
+    /// Elevation of the budget comparison: default 20 deg (the allocations of
+    /// BRIEF.md; without cases there the report says the table is left out);
+    /// a given value must be one of the elevations.
+    std::optional<double> budgetElevationDeg;
 };
 
 struct ScanSweepOptions {

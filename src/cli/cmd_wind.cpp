@@ -199,6 +199,7 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         StudyArgs study;
         campaign::WindSweepOptions wind;
         std::string speeds = "3.5,9,15", angles = "0,45,90,135,180", budget;
+        double budgetElevation = 20;
     };
     auto w = std::make_shared<SweepArgs>();
     CLI::App* sweep = wind->add_subcommand(
@@ -225,14 +226,15 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         ->check(CLI::NonNegativeNumber);
     sweep->add_option("--budget", w->budget,
                       "Allocations SPEED:ARCSEC,... for the budget table (default 3.5:0.30,9:2.0,15:5.5)");
-    sweep->add_option("--budget-elevation", w->wind.budgetElevationDeg,
-                      "Elevation of the budget comparison, deg (default 20)");
+    sweep->add_option("--budget-elevation", w->budgetElevation,
+                      "Elevation of the budget comparison, deg (default 20); must be one of --elevations");
     sweep->callback([w, sweep]() {
         resolveStudyArgs(w->study);
         w->wind.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
         w->wind.speedsMs = campaign::parseNumberList(w->speeds, "--speeds");
         w->wind.anglesDeg = campaign::parseNumberList(w->angles, "--angles");
         if (sweep->count("--budget")) w->wind.budget = campaign::parseBudget(w->budget);
+        if (sweep->count("--budget-elevation")) w->wind.budgetElevationDeg = w->budgetElevation;
         finishStudy(campaign::runWindSweep(w->study.options, w->wind), w->study.options.outDir);
     });
 });

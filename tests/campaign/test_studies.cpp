@@ -144,6 +144,56 @@ TEST(StudySweeps, BadListsAreRefusedNamingTheOption) {
     s.modelPath = "/nonexistent/model.urdf";
     w.settlingS = 20;
     EXPECT_THROW(windSweepText(s, w), InputError);
+    s.modelPath = kModel;
+    // Values the tables would merge into one row, and the same angle twice.
+    auto refusedFor = [&](const WindSweepOptions& bad) -> std::string {
+        try {
+            windSweepText(s, bad);
+        } catch (const InputError& e) {
+            return e.file();
+        }
+        return "accepted";
+    };
+    WindSweepOptions ok;
+    EXPECT_NO_THROW(windSweepText(s, ok));
+    WindSweepOptions b = ok;
+    b.speedsMs = {9, 9.03};
+    EXPECT_EQ(refusedFor(b), "--speeds");
+    b = ok;
+    b.elevationsDeg = {20, 20.005};
+    EXPECT_EQ(refusedFor(b), "--elevations");
+    b = ok;
+    b.anglesDeg = {0, 360};
+    EXPECT_EQ(refusedFor(b), "--angles");
+    b = ok;
+    b.anglesDeg = {-90, 270};
+    EXPECT_EQ(refusedFor(b), "--angles");
+    b = ok;
+    b.azimuthDeg = std::nan("");
+    EXPECT_EQ(refusedFor(b), "--azimuth");
+    b = ok;
+    b.budgetElevationDeg = 30;  // given, and not one of the elevations
+    EXPECT_EQ(refusedFor(b), "--budget-elevation");
+    b = ok;
+    b.elevationsDeg = {60};  // the default budget elevation (20) need not be simulated
+    EXPECT_NO_THROW(windSweepText(s, b));
+    b = ok;
+    b.azimuthDeg = 1e-310;  // subnormal: a number, not a crash
+    EXPECT_NO_THROW(windSweepText(s, b));
+    for (const char* bad : {"0x14", "20,", "nan", "inf"}) EXPECT_THROW(parseNumberList(bad, "--speeds"), InputError) << bad;
+    EXPECT_EQ(parseNumberList("1e-310", "--azimuth").size(), 1u);
+}
+
+TEST(StudySweeps, APoseOutsideTheJointLimitsIsRefusedBeforeRunning) {
+    TempDir dir;
+    // The reference model's elevation joint runs from 5 deg.
+    const CliResult r = runCli({"wind", "sweep", kModel, "--elevations", "0,20", "--speeds", "9", "--angles", "0",
+                                "--budget-elevation", "20", "--duration", "2", "--settling", "0", "--quiet", "--out",
+                                (dir / "w").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("outside the limits"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("el0"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "w" / "campaign" / "runs"));
 }
 
 TEST(StudySweeps, ScanLayoutPutsEachFigureInItsRowAndColumn) {
