@@ -500,6 +500,7 @@ void windTables(const std::vector<Rec>& recs, const ReportOptions& o, Writer& w,
                     s.yLow.push_back(st.min);
                     s.yHigh.push_back(st.max);
                 }
+                if (s.x.size() == 1) s.style = viz::SeriesStyle::ErrorBars;  // a band of one point draws nothing
                 if (!s.x.empty()) pn.series.push_back(s);
             }
             if (p == 2 && !o.budget.empty()) {
@@ -513,6 +514,11 @@ void windTables(const std::vector<Rec>& recs, const ReportOptions& o, Writer& w,
                 }
                 pn.series.push_back(a);
             }
+            // One speed only (or one x value in the panel): an x range around it, not an empty one.
+            double xMin = INFINITY, xMax = -INFINITY;
+            for (const viz::Series& ser : pn.series)
+                for (double x : ser.x) xMin = std::min(xMin, x), xMax = std::max(xMax, x);
+            if (std::isfinite(xMin) && xMax - xMin < 1e-9) pn.xRange = {{0.8 * xMin, 1.2 * xMax + 1e-9}};
             fig.panels.push_back(pn);
         }
         const std::string stem = vs.size() > 1 ? "wind_pe_vs_speed_" + std::to_string(k) : "wind_pe_vs_speed";
