@@ -166,9 +166,9 @@ CaseRow readRow(const Stmt& s) {
     return r;
 }
 
-void bindRow(Stmt& s, const CaseRow& r) {
-    int c = 1;
-    s.bind(c++, r.id);
+/// The columns that define a case (name .. duration_s, in table order), from
+/// parameter index c on; returns the next index.
+int bindDefinition(Stmt& s, const CaseRow& r, int c) {
     s.bind(c++, r.name);
     s.bind(c++, r.group);
     s.bind(c++, r.seq);
@@ -183,6 +183,13 @@ void bindRow(Stmt& s, const CaseRow& r) {
     s.bindTextOrNull(c++, r.scanPattern);
     s.bind(c++, r.scanFeedforward);
     s.bind(c++, r.durationS);
+    return c;
+}
+
+void bindRow(Stmt& s, const CaseRow& r) {
+    int c = 1;
+    s.bind(c++, r.id);
+    c = bindDefinition(s, r, c);
     s.bind(c++, r.status);
     s.bind(c++, r.attempts);
     s.bindTextOrNull(c++, r.runStatus);
@@ -347,22 +354,8 @@ void Database::refreshCase(const CaseRow& r) {
            "UPDATE cases SET name = ?, sweep = ?, seq = ?, parameters = ?, case_json = ?, case_yaml = ?, case_type = ?, "
            "elevation_deg = ?, azimuth_deg = ?, wind_speed_ms = ?, wind_aoa_deg = ?, scan_pattern = ?, "
            "scan_feedforward = ?, duration_s = ? WHERE id = ? AND status != 'done'");
-    int c = 1;
-    s.bind(c++, r.name);
-    s.bind(c++, r.group);
-    s.bind(c++, r.seq);
-    s.bind(c++, r.parameters);
-    s.bind(c++, r.caseJson);
-    s.bind(c++, r.caseYaml);
-    s.bindTextOrNull(c++, r.caseType);
-    s.bind(c++, r.elevationDeg);
-    s.bind(c++, r.azimuthDeg);
-    s.bind(c++, r.windSpeedMs);
-    s.bind(c++, r.windAoaDeg);
-    s.bindTextOrNull(c++, r.scanPattern);
-    s.bind(c++, r.scanFeedforward);
-    s.bind(c++, r.durationS);
-    s.bind(c++, r.id);
+    const int c = bindDefinition(s, r, 1);
+    s.bind(c, r.id);
     s.step();
 }
 
