@@ -9,6 +9,8 @@
 //   N cases (default 8) of S simulated seconds each (default 20).
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -30,19 +32,11 @@ int main(int argc, char** argv) {
     int cases = 8;
     double duration = 20;
     std::vector<int> workers = {1, 2};
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i], v = argv[i + 1];
-        if (a == "--cases") cases = std::stoi(v);
-        else if (a == "--duration") duration = std::stod(v);
-        else if (a == "--workers") {
-            workers.clear();
-            std::stringstream ss(v);
-            for (std::string w; std::getline(ss, w, ',');) workers.push_back(std::stoi(w));
-        } else {
-            std::fprintf(stderr, "usage: %s [--cases N] [--duration S] [--workers 1,2]\n", argv[0]);
-            return 2;
-        }
-    }
+    CLI::App app("Parallel efficiency of `boresight campaign` at several worker counts (docs/performance.md)");
+    app.add_option("--cases", cases, "Tracking cases in the campaign (default 8)");
+    app.add_option("--duration", duration, "Simulated seconds per case (default 20)");
+    app.add_option("--workers", workers, "Worker counts to measure, comma-separated (default 1,2)")->delimiter(',');
+    CLI11_PARSE(app, argc, argv);
     const fs::path exe = fs::path(selfExecutable()).parent_path().parent_path() / "boresight";
     if (!fs::exists(exe)) {
         std::fprintf(stderr, "boresight binary not found at %s\n", exe.c_str());

@@ -14,6 +14,8 @@
 // printed).
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -54,25 +56,14 @@ struct Setting {
 int main(int argc, char** argv) {
     std::string modelPath = "models/atlast50/atlast50.urdf", keep, size = "1280x720";
     int frames = 45, repeat = 2;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << a << " needs a value\n";
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--model") modelPath = next();
-        else if (a == "--frames") frames = std::atoi(next().c_str());
-        else if (a == "--size") size = next();
-        else if (a == "--keep") keep = next();
-        else if (a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
-        else {
-            std::cerr << "usage: bench_render [--model FILE] [--frames N] [--size WxH] [--repeat R] [--keep DIR]\n";
-            return 2;
-        }
-    }
+    CLI::App app("Frames per second of `boresight render` at a size, default and fast settings (docs/performance.md)");
+    app.add_option("--model", modelPath, "Model file (default models/atlast50/atlast50.urdf)");
+    app.add_option("--frames", frames, "Frames per measurement (default 45)");
+    app.add_option("--size", size, "Frame size WxH (default 1280x720)");
+    app.add_option("--keep", keep, "Keep the run and the videos in this folder");
+    app.add_option("--repeat", repeat, "Measurements per setting, the fastest reported (default 2)");
+    CLI11_PARSE(app, argc, argv);
+    repeat = std::max(1, repeat);
     if (frames < 2) frames = 2;
     try {
         if (!fs::exists(modelPath)) throw InputError(modelPath, "", "no such model file (run from the repository root "

@@ -26,6 +26,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -88,26 +90,14 @@ int main(int argc, char** argv) {
     std::string modelPath = "models/atlast50/atlast50.urdf";
     double holdS = 60, accuracyS = 120, memoryS = 1000;
     int repeat = 2;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << a << " needs a value\n";
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--model") modelPath = next();
-        else if (a == "--hold-s") holdS = std::atof(next().c_str());
-        else if (a == "--accuracy-s") accuracyS = std::atof(next().c_str());
-        else if (a == "--memory-s") memoryS = std::atof(next().c_str());
-        else if (a == "--repeat") repeat = std::max(1, std::atoi(next().c_str()));
-        else {
-            std::cerr << "usage: bench_runner [--model FILE] [--hold-s S] [--accuracy-s S] [--memory-s S] "
-                         "[--repeat R]\n";
-            return 2;
-        }
-    }
+    CLI::App app("Real-time factor, accuracy and memory of `boresight run` (docs/performance.md)");
+    app.add_option("--model", modelPath, "Model file (default models/atlast50/atlast50.urdf)");
+    app.add_option("--hold-s", holdS, "Simulated seconds of the hold case (default 60)");
+    app.add_option("--accuracy-s", accuracyS, "Simulated seconds of the wind accuracy cases (default 120)");
+    app.add_option("--memory-s", memoryS, "Simulated seconds of the memory case (default 1000)");
+    app.add_option("--repeat", repeat, "Measurements of the hold case, the fastest reported (default 2)");
+    CLI11_PARSE(app, argc, argv);
+    repeat = std::max(1, repeat);
     try {
         if (!fs::exists(modelPath)) throw InputError(modelPath, "", "no such model file (run from the repository root "
                                                                     "or pass --model)");
