@@ -167,12 +167,16 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
                          "is not a sweep folder (it holds other files and no campaign/campaign.sqlite); give a new "
                          "or empty folder, or the folder of an earlier run of this sweep");
     Sweep sw = parseSweep(sweepText, label, cdir.string());  // every path in the text is absolute
-    resolveScanDurations(sw);
 
-    // Refuse what boresight run would refuse, before anything runs.
-    const std::vector<std::string> errors = validateCases(sw);
-    for (std::size_t i = 0; i < errors.size(); ++i)
-        if (!errors[i].empty()) throw InputError("", "", "case " + sw.cases[i].name + " cannot run: " + errors[i]);
+    // Refuse what boresight run would refuse, before anything runs; a scan case
+    // without duration_s gets the scan's duration (as resolveScanDurations does).
+    CaseChecker checker;
+    for (SweepCase& c : sw.cases) {
+        double d = 0;
+        const std::string err = checker.check(sw, c, &d);
+        if (!err.empty()) throw InputError("", "", "case " + c.name + " cannot run: " + err);
+        if (c.durationS <= 0 && d > 0) c.durationS = d;
+    }
 
     // An earlier, different sweep in the same folder would be mixed into the tables.
     if (fs::exists(databasePath(cdir))) {
@@ -181,18 +185,18 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
         if (held != sw.name)
             throw InputError(s.outDir, "",
                              "holds the campaign '" + held + "', not a " + sw.name + "; give another --out");
-    }
-    if (fs::exists(databasePath(cdir)) && !s.prune) {
-        Database db(databasePath(cdir).string(), true);
-        std::set<std::string> ids;
-        for (const auto& c : sw.cases) ids.insert(c.id);
-        std::size_t stale = 0;
-        for (const auto& r : db.loadCases()) stale += ids.count(r.id) ? 0 : 1;
-        if (stale)
-            throw InputError(cdir.string(), "",
-                             std::to_string(stale) + " case(s) of an earlier sweep with other settings (or another model) "
-                             "are in this folder and would be mixed into the tables; use another --out, or --prune to "
-                             "delete them (the cases of this sweep that are already done are kept either way)");
+        if (!s.prune) {
+            std::set<std::string> ids;
+            for (const auto& c : sw.cases) ids.insert(c.id);
+            std::size_t stale = 0;
+            for (const auto& r : db.loadCases()) stale += ids.count(r.id) ? 0 : 1;
+            if (stale)
+                throw InputError(cdir.string(), "",
+                                 std::to_string(stale) + " case(s) of an earlier sweep with other settings (or another "
+                                 "model) are in this folder and would be mixed into the tables; use another --out, or "
+                                 "--prune to delete them (the cases of this sweep that are already done are kept "
+                                 "either way)");
+        }
     }
 
     RunOptions o;
