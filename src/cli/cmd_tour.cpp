@@ -267,13 +267,6 @@ void stepScan(TourContext& t) {
                 "[runs/](runs/).\n\n";
 }
 
-std::string readTextFile(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 void stepSweep(TourContext& t) {
     campaign::StudyOptions s;
     s.modelPath = t.args.model.path;
@@ -299,7 +292,8 @@ void stepSweep(TourContext& t) {
              << fixed(w.durationS, 0) << " --settling " << fixed(w.settlingS, 1) << " --out wind_sweep`.\n\n";
     if (r.exitCode != 0) t.report << "**Some cases failed** (exit " << r.exitCode << "); see the report.\n\n";
     // The budget table of the sweep's report, one heading level down.
-    std::string budget = readTextFile(t.dir / "wind_sweep" / "tables" / "budget.md");
+    const fs::path budgetPath = t.dir / "wind_sweep" / "tables" / "budget.md";
+    std::string budget = fs::exists(budgetPath) ? readFile(budgetPath) : "";
     if (budget.rfind("## ", 0) == 0) budget = "#" + budget;
     t.report << budget << "\n"
              << "![PE against wind speed](wind_sweep/plots/wind_pe_vs_speed.png)\n\n"

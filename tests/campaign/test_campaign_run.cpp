@@ -73,13 +73,6 @@ int countDone(const Results& r) {
     return n;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 /// Run any program (no shell), capturing output.
 CliResult runProgram(const std::vector<std::string>& args) {
     TempDir io;
@@ -97,8 +90,8 @@ CliResult runProgram(const std::vector<std::string>& args) {
     ::waitpid(pid, &status, 0);
     CliResult r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(io / "out");
-    r.err = slurp(io / "err");
+    r.out = boresight::testing::readText(io / "out");
+    r.err = boresight::testing::readText(io / "err");
     return r;
 }
 
@@ -151,12 +144,12 @@ TEST_F(CampaignRun, LocalRunCompletesEveryCaseLikeBoresightRun) {
     const fs::path caseFile = dir_->write("single.yaml", row.caseYaml);
     const CliResult r = runCli({"run", caseFile.string(), "--out", (dir_->path() / "single").string(), "--quiet"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const nlohmann::json s = nlohmann::json::parse(slurp(dir_->path() / "single" / "summary.json"));
+    const nlohmann::json s = nlohmann::json::parse(boresight::testing::readText(dir_->path() / "single" / "summary.json"));
     EXPECT_EQ(s["pe_arcsec"]["xel"]["dynamic"].get<double>(), *row.figure("pe_xel_dynamic"));
     EXPECT_EQ(s["residual_arcsec"]["el"]["peak"].get<double>(), *row.figure("residual_el_peak"));
     EXPECT_EQ(s["control_arcsec"]["xel"]["static"].get<double>(), *row.figure("control_xel_static"));
     // The run directory in the campaign holds the same summary.
-    const nlohmann::json inCampaign = nlohmann::json::parse(slurp(dir_->path() / "ref" / row.runDir / "summary.json"));
+    const nlohmann::json inCampaign = nlohmann::json::parse(boresight::testing::readText(dir_->path() / "ref" / row.runDir / "summary.json"));
     EXPECT_EQ(inCampaign["pe_arcsec"], s["pe_arcsec"]);
     EXPECT_EQ(row.runDir, "runs/" + row.id + "-" + row.name);
 
@@ -190,7 +183,7 @@ TEST_F(CampaignRun, MpiRunGivesTheSameDatabaseAndTables) {
         ASSERT_EQ(rep.exitCode, 0) << rep.err;
     }
     for (const char* t : {"tables/tracking.csv", "tables/control.csv"})
-        EXPECT_EQ(slurp(dir_->path() / "ref-report" / t), slurp(dir_->path() / "mpi-report" / t)) << t;
+        EXPECT_EQ(boresight::testing::readText(dir_->path() / "ref-report" / t), boresight::testing::readText(dir_->path() / "mpi-report" / t)) << t;
 }
 
 TEST_F(CampaignRun, ShardsMergedEqualTheUnshardedRun) {
@@ -257,7 +250,7 @@ TEST(CampaignResume, KilledMidRunAndRestartedCompletesEveryCaseOnce) {
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign ended before it was killed: " << slurp(t / "killed.out");
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign ended before it was killed: " << boresight::testing::readText(t / "killed.out");
 
     // The database is intact and keeps what was done.
     std::map<std::string, std::string> finishedBefore;
@@ -351,7 +344,7 @@ TEST(CampaignFailures, RecordedWithTheirErrorsWithoutStoppingTheOthers) {
     // The report copes with a campaign of tracking cases and failures only.
     const CliResult rep = runCli({"campaign", "report", dir, "--out", (t / "rep").string(), "--no-plots"});
     ASSERT_EQ(rep.exitCode, 0) << rep.err;
-    const std::string md = slurp(t / "rep" / "report.md");
+    const std::string md = boresight::testing::readText(t / "rep" / "report.md");
     EXPECT_NE(md.find("## Failed cases"), std::string::npos);
     EXPECT_NE(md.find("fail-good"), std::string::npos);
     EXPECT_NE(md.find("no completed tracking case with wind"), std::string::npos);
@@ -391,7 +384,7 @@ TEST(CampaignCli, BadInputsAreRefusedWithExitCode2) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("6 cases"), std::string::npos);
     EXPECT_NE(r.out.find("real-time factor 20 (stated with --rtf)"), std::string::npos) << r.out;
-    const nlohmann::json j = nlohmann::json::parse(slurp(t / "dry.json"));
+    const nlohmann::json j = nlohmann::json::parse(boresight::testing::readText(t / "dry.json"));
     EXPECT_EQ(j["cases"].size(), 6u);
     // 6 cases x 2 s at RTF 20 = 0.6 s of worker time, 0.3 s on two workers (no overhead known).
     EXPECT_DOUBLE_EQ(j["estimate"]["cpu_s"].get<double>(), 0.6);
@@ -526,7 +519,7 @@ TEST(CampaignReport, WindBudgetAndScanTablesFromTheDatabase) {
 
     auto csvRows = [&](const std::string& name) {
         std::vector<std::vector<std::string>> rows;
-        std::istringstream in(slurp(t / "rep" / "tables" / name));
+        std::istringstream in(boresight::testing::readText(t / "rep" / "tables" / name));
         for (std::string line; std::getline(in, line);) {
             std::vector<std::string> f;
             std::stringstream ls(line);
@@ -573,7 +566,7 @@ TEST(CampaignReport, WindBudgetAndScanTablesFromTheDatabase) {
     EXPECT_EQ(s[2][1], "on");
     EXPECT_NEAR(std::stod(s[2][5]), 0.2, kTol);
     EXPECT_FALSE(fs::exists(t / "rep" / "tables" / "tracking.csv"));  // no tracking case without wind
-    const std::string tex = slurp(t / "rep" / "tables" / "budget.tex");
+    const std::string tex = boresight::testing::readText(t / "rep" / "tables" / "budget.tex");
     EXPECT_NE(tex.find("\\toprule"), std::string::npos);
     if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
         EXPECT_TRUE(fs::exists(t / "rep" / "plots" / "wind_pe_vs_speed.svg"));
@@ -616,7 +609,7 @@ TEST(CampaignReport, WindCampaignBudgetFromTheRunsThemselves) {
 
     const CliResult rep = runCli({"campaign", "report", (t / "c").string(), "--out", (t / "rep").string(), "--no-plots"});
     ASSERT_EQ(rep.exitCode, 0) << rep.err;
-    std::istringstream in(slurp(t / "rep" / "tables" / "budget.csv"));
+    std::istringstream in(boresight::testing::readText(t / "rep" / "tables" / "budget.csv"));
     std::vector<std::vector<std::string>> rows;
     for (std::string line; std::getline(in, line);) {
         std::vector<std::string> f;

@@ -30,13 +30,6 @@ namespace {
 
 const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 /// CSV as rows of cells (no quoted commas in the tables read here).
 std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
     std::vector<std::vector<std::string>> rows;
@@ -259,17 +252,17 @@ TEST(StudySweeps, ScanSweepWritesTheDecompositionTheTimePlotsAndAgreesWithTheRun
     EXPECT_TRUE(fs::exists(out / "tables" / "scan_layout.tex"));
     for (const char* p : {"plots/scan_el20_ff-off_pe.png", "plots/scan_el20_ff-on_pe.svg"})
         EXPECT_TRUE(fs::exists(out / p)) << p;
-    const std::string md = readText(out / "report.md");
+    const std::string md = boresight::testing::readText(out / "report.md");
     EXPECT_NE(md.find("Scan-induced pointing error: quantity x axis x elevation"), std::string::npos);
     EXPECT_NE(md.find("plots/scan_el20_ff-on_pe.png"), std::string::npos);
 
     // The same command again: nothing to run, same table.
-    const std::string before = readText(out / "tables" / "scan_layout.csv");
+    const std::string before = boresight::testing::readText(out / "tables" / "scan_layout.csv");
     const CliResult again = runCli({"scan", "sweep", kModel, "--elevations", "20,30", "--duration", "12", "--settling",
                                     "2", "--workers", "2", "--quiet", "--out", out.string()});
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_NE(again.out.find("4 done before, 0 to run"), std::string::npos) << again.out;
-    EXPECT_EQ(readText(out / "tables" / "scan_layout.csv"), before);
+    EXPECT_EQ(boresight::testing::readText(out / "tables" / "scan_layout.csv"), before);
 
     // Other settings into the same folder: refused (the tables would mix sweeps) unless --prune.
     const CliResult mixed = runCli({"scan", "sweep", kModel, "--elevations", "20", "--duration", "10", "--settling", "2",
@@ -285,7 +278,7 @@ TEST(StudySweeps, AFolderHoldingOtherFilesIsNotWrittenInto) {
                                 "--quiet", "--out", (dir / "mine").string()});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("not a sweep folder"), std::string::npos) << r.err;
-    EXPECT_EQ(readText(dir / "mine" / "report.md"), "my notes\n");
+    EXPECT_EQ(boresight::testing::readText(dir / "mine" / "report.md"), "my notes\n");
 }
 
 TEST(StudySweeps, AScanSweepAboveTheFeasibleElevationIsRefusedBeforeRunning) {
@@ -337,5 +330,5 @@ TEST(StudySweeps, WindSweepTablesAreMeansOverTheAnglesOfTheRuns) {
     const auto budget = readCsv(out / "tables" / "budget.csv");
     ASSERT_EQ(budget.size(), 4u);
     EXPECT_TRUE(fs::exists(out / "plots" / "wind_pe_vs_speed.png"));
-    EXPECT_NE(readText(out / "report.md").find("## Wind sweep"), std::string::npos);
+    EXPECT_NE(boresight::testing::readText(out / "report.md").find("## Wind sweep"), std::string::npos);
 }

@@ -16,13 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 TEST(ScanPreview, WritesPlotsCsvAndSummaryForTheExampleCase) {
     testing::TempDir out;
     const auto r = testing::runCli(
@@ -31,7 +24,7 @@ TEST(ScanPreview, WritesPlotsCsvAndSummaryForTheExampleCase) {
     for (const char* f : {"scan_sky.svg", "scan_sky.png", "scan_profiles.svg", "scan_profiles.png",
                           "scan_trajectory.csv", "scan_summary.md", "scan_summary.json"})
         EXPECT_TRUE(fs::exists(out / f)) << f;
-    const auto j = nlohmann::json::parse(slurp(out / "scan_summary.json"));
+    const auto j = nlohmann::json::parse(boresight::testing::readText(out / "scan_summary.json"));
     EXPECT_EQ(j["pattern"], "lissajous_daisy");
     EXPECT_TRUE(j["feasible"].get<bool>());
     EXPECT_NEAR(j["peaks"]["sky_speed_deg_s"]["value"].get<double>(), 3.0, 1e-6);
@@ -42,12 +35,12 @@ TEST(ScanPreview, WritesPlotsCsvAndSummaryForTheExampleCase) {
     EXPECT_NEAR(j["feasible_centre_elevation_deg"]["highest"].get<double>(), std::acos(3.0 / 4.3) * 180 / M_PI, 0.01);
     EXPECT_NEAR(j["centre"]["elevation_deg"].get<double>(), 45.0, 1e-12);
     // CSV: header plus one row per 0.05 s, starting at rest at the centre.
-    const std::string csv = slurp(out / "scan_trajectory.csv");
+    const std::string csv = boresight::testing::readText(out / "scan_trajectory.csv");
     EXPECT_NE(csv.find("t_s,az_deg,el_deg,az_rate_deg_s"), std::string::npos);
     EXPECT_NE(csv.find("\n0,0,45,0,0,0,0,0,0,0,0,0,0,0,0\n"), std::string::npos);
-    const std::string md = slurp(out / "scan_summary.md");
+    const std::string md = boresight::testing::readText(out / "scan_summary.md");
     EXPECT_NE(md.find("on-sky speed"), std::string::npos);
-    const std::string svg = slurp(out / "scan_profiles.svg");
+    const std::string svg = boresight::testing::readText(out / "scan_profiles.svg");
     EXPECT_NE(svg.find("AZ limit"), std::string::npos);
 }
 
@@ -63,7 +56,7 @@ TEST(ScanPreview, RefusesAScanAboveTheFeasibleElevation) {
     const auto w = testing::runCli({"scan", "preview", testing::sourcePath("cases/scan-lissajous-daisy-el50-refused.yaml"),
                                     "--out", out.path().string(), "--allow-infeasible"});
     ASSERT_EQ(w.exitCode, 0) << w.err;
-    const auto j = nlohmann::json::parse(slurp(out / "scan_summary.json"));
+    const auto j = nlohmann::json::parse(boresight::testing::readText(out / "scan_summary.json"));
     EXPECT_FALSE(j["feasible"].get<bool>());
     EXPECT_NE(j["violations"][0].get<std::string>().find("azimuth rate"), std::string::npos);
 }

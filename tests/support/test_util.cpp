@@ -37,14 +37,12 @@ fs::path TempDir::write(const std::string& name, const std::string& content) con
     return p;
 }
 
-namespace {
-std::string slurp(const fs::path& p) {
+std::string readText(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
 }
-}  // namespace
 
 CliResult runCli(const std::vector<std::string>& args, const std::string& workDir) {
     TempDir io;
@@ -68,8 +66,8 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& workDi
     ::waitpid(pid, &status, 0);
     CliResult r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(outPath);
-    r.err = slurp(errPath);
+    r.out = readText(outPath);
+    r.err = readText(errPath);
     return r;
 }
 

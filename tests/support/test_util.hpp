@@ -28,6 +28,9 @@ struct CliResult {
 /// Run the boresight binary with arguments (no shell), capturing output.
 CliResult runCli(const std::vector<std::string>& args, const std::string& workDir = "");
 
+/// The whole content of a file ("" if it cannot be read).
+std::string readText(const std::filesystem::path& p);
+
 /// Absolute path of a file in the source tree.
 std::string sourcePath(const std::string& relative);
 
