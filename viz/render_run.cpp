@@ -569,24 +569,12 @@ RenderStats renderRun(const model::BuiltSystem& sys, const RunRecord& run, const
     w.fps = o.sequence.fps;
     w.still = still;
     const std::size_t n = planRunFrames(run.frames.time, w).frames.size();
-    std::unique_ptr<VideoWriter> video;
-    if (!still)
-        video = std::make_unique<VideoWriter>(outputPath, format, o.sequence.render.width, o.sequence.render.height,
-                                              o.sequence.fps);
-    ProgressBar progress(o.sequence.progressLabel, static_cast<int>(n));
-    RenderStats stats = renderRunImpl(
-        sys, run, o, still,
-        [&](const Image& img, std::size_t) {
-            if (video) video->addFrame(img);
-            else writePng(img, outputPath);
-        },
-        &progress, nullptr);
-    if (video) video->finish();
-    stats.seconds = progress.elapsedSeconds();
-    stats.framesPerSecond = stats.seconds > 0 ? stats.frames / stats.seconds : 0;
-    stats.output = outputPath;
-    progress.finish(stats.frames, stats.width, stats.height, outputPath);
-    return stats;
+    return writeRendered(outputPath, format, o.sequence.render.width, o.sequence.render.height, o.sequence.fps,
+                         static_cast<int>(n), o.sequence.progressLabel, [&](const auto& emit, ProgressBar& progress) {
+                             return renderRunImpl(
+                                 sys, run, o, still, [&](const Image& img, std::size_t) { emit(img); }, &progress,
+                                 nullptr);
+                         });
 }
 
 }  // namespace boresight::viz

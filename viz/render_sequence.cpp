@@ -182,18 +182,26 @@ RenderStats renderSequence(const model::BuiltSystem& sys, const FrameSource& sou
     if (format == OutputFormat::Png && source.count != 1)
         throw InputError("", "--out", "a PNG holds one frame but " + std::to_string(source.count) +
                                           " were requested; write .mp4 or .gif");
+    return writeRendered(outputPath, format, options.render.width, options.render.height, options.fps, source.count,
+                         options.progressLabel, [&](const auto& emit, ProgressBar& progress) {
+                             return renderImpl(
+                                 sys, source, options, [&](const Image& img, int) { emit(img); }, nullptr, &progress);
+                         });
+}
+
+RenderStats writeRendered(const std::string& outputPath, OutputFormat format, int width, int height, double fps, int count,
+                          const std::string& progressLabel,
+                          const std::function<RenderStats(const std::function<void(const Image&)>& emit,
+                                                          ProgressBar& progress)>& draw) {
     std::unique_ptr<VideoWriter> video;
-    if (format != OutputFormat::Png)
-        video = std::make_unique<VideoWriter>(outputPath, format, options.render.width, options.render.height,
-                                              options.fps);
-    ProgressBar progress(options.progressLabel, source.count);
-    RenderStats stats = renderImpl(
-        sys, source, options,
-        [&](const Image& img, int) {
+    if (format != OutputFormat::Png) video = std::make_unique<VideoWriter>(outputPath, format, width, height, fps);
+    ProgressBar progress(progressLabel, count);
+    RenderStats stats = draw(
+        [&](const Image& img) {
             if (video) video->addFrame(img);
             else writePng(img, outputPath);
         },
-        nullptr, &progress);
+        progress);
     if (video) video->finish();
     stats.seconds = progress.elapsedSeconds();
     stats.framesPerSecond = stats.seconds > 0 ? stats.frames / stats.seconds : 0;

@@ -15,6 +15,7 @@
 #include "viz/render_camera.hpp"
 #include "viz/render_scene.hpp"
 #include "viz/renderer.hpp"
+#include "viz/render_video.hpp"
 
 namespace boresight::viz {
 
@@ -65,6 +66,15 @@ struct RenderStats {
     std::string glRenderer;
     std::string output;
 };
+
+/// The output stage shared by every renderer: frames that `draw` hands to
+/// `emit` go to `outputPath` in `format` (MP4/GIF through ffmpeg at `fps`, or a PNG) with a
+/// progress bar over `count` frames; the timing and output of the returned
+/// stats are filled in.
+RenderStats writeRendered(const std::string& outputPath, OutputFormat format, int width, int height, double fps, int count,
+                          const std::string& progressLabel,
+                          const std::function<RenderStats(const std::function<void(const Image&)>& emit,
+                                                          ProgressBar& progress)>& draw);
 
 /// Render frames to `outputPath` (.png: exactly one frame; .mp4, .gif: a
 /// video at options.fps). The camera is framed on the first frame's drawn
