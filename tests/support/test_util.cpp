@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -35,6 +36,23 @@ fs::path TempDir::write(const std::string& name, const std::string& content) con
     fs::create_directories(p.parent_path());
     std::ofstream(p, std::ios::binary) << content;
     return p;
+}
+
+int ffprobeInt(const std::string& file, const std::string& entry, std::string* text) {
+    const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                            "stream=codec_name,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
+                            file + "'";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    char buf[256];
+    std::string out;
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    ::pclose(p);
+    const std::size_t at = out.find(entry + "=");
+    if (at == std::string::npos) return -1;
+    const std::string value = out.substr(at + entry.size() + 1, out.find('\n', at) - at - entry.size() - 1);
+    if (text) *text = value;
+    return std::atoi(value.c_str());
 }
 
 std::string readText(const fs::path& p) {

@@ -31,6 +31,11 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& workDi
 /// The whole content of a file ("" if it cannot be read).
 std::string readText(const std::filesystem::path& p);
 
+/// One entry (codec_name, width, height, nb_read_frames) of the first video
+/// stream of `file` as ffprobe reports it: the integer value, -1 if absent;
+/// `text` (optional) gets the value as text.
+int ffprobeInt(const std::string& file, const std::string& entry, std::string* text = nullptr);
+
 /// Absolute path of a file in the source tree.
 std::string sourcePath(const std::string& relative);
 

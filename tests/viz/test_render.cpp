@@ -378,23 +378,6 @@ std::string writeModelFiles(const testing::TempDir& dir) {
     return dir.write("simple.urdf", kSimpleModel).string();
 }
 
-int ffprobeInt(const std::string& file, const std::string& entry, std::string* text = nullptr) {
-    const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                            "stream=codec_name,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
-                            file + "'";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    char buf[256];
-    std::string out;
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-    const std::size_t at = out.find(entry + "=");
-    if (at == std::string::npos) return -1;
-    const std::string value = out.substr(at + entry.size() + 1, out.find('\n', at) - at - entry.size() - 1);
-    if (text) *text = value;
-    return std::atoi(value.c_str());
-}
-
 TEST(RenderCli, ModeAnimationMp4HasTheRequestedFramesSizeAndCodec) {
     if (!ffmpegAvailable()) GTEST_SKIP() << "ffmpeg not installed";
     testing::TempDir dir;
@@ -405,11 +388,11 @@ TEST(RenderCli, ModeAnimationMp4HasTheRequestedFramesSizeAndCodec) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("12 frames 96x64"), std::string::npos) << r.err;  // summary line (stderr is not a tty)
     std::string codec;
-    EXPECT_EQ(ffprobeInt(out, "codec_name", &codec), 0);
+    EXPECT_EQ(testing::ffprobeInt(out, "codec_name", &codec), 0);
     EXPECT_EQ(codec, "h264");
-    EXPECT_EQ(ffprobeInt(out, "width"), 96);
-    EXPECT_EQ(ffprobeInt(out, "height"), 64);
-    EXPECT_EQ(ffprobeInt(out, "nb_read_frames"), 12);
+    EXPECT_EQ(testing::ffprobeInt(out, "width"), 96);
+    EXPECT_EQ(testing::ffprobeInt(out, "height"), 64);
+    EXPECT_EQ(testing::ffprobeInt(out, "nb_read_frames"), 12);
     // Nothing but the output is left in the directory (no temp or log files).
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir.path())) files += e.path().extension() == ".mp4" ? 1 : 0;
@@ -427,9 +410,9 @@ TEST(RenderCli, GifAndStillOutputs) {
                               "--cycles", "1", "--cycle-seconds", "0.5", "--exaggerate", "200", "--camera", "orbit"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::string codec;
-    ffprobeInt(gif, "codec_name", &codec);
+    testing::ffprobeInt(gif, "codec_name", &codec);
     EXPECT_EQ(codec, "gif");
-    EXPECT_EQ(ffprobeInt(gif, "nb_read_frames"), 4);
+    EXPECT_EQ(testing::ffprobeInt(gif, "nb_read_frames"), 4);
     const std::string png = (dir / "still.png").string();
     r = testing::runCli({"render-model", model, "--out", png, "--size", "120x90", "--camera", "top"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -511,7 +494,7 @@ TEST(RenderVideo, FrameSourceIsCalledOncePerFrameInOrder) {
     const RenderStats st = renderSequence(*sys, src, o, out);
     EXPECT_EQ(st.frames, 5);
     EXPECT_EQ(calls, (std::vector<int>{0, 1, 2, 3, 4}));
-    EXPECT_EQ(ffprobeInt(out, "nb_read_frames"), 5);
+    EXPECT_EQ(testing::ffprobeInt(out, "nb_read_frames"), 5);
     o.trace.elArcsec.pop_back();  // series of different lengths
     EXPECT_THROW(renderSequence(*sys, src, o, (dir / "bad.mp4").string()), RunError);
     EXPECT_FALSE(fs::exists(dir / "bad.mp4"));

@@ -84,23 +84,6 @@ protected:
 };
 std::unique_ptr<testing::TempDir> RenderRun::dir_;
 
-int ffprobeInt(const std::string& file, const std::string& entry, std::string* text = nullptr) {
-    const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                            "stream=codec_name,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
-                            file + "'";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    char buf[256];
-    std::string out;
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-    const std::size_t at = out.find(entry + "=");
-    if (at == std::string::npos) return -1;
-    const std::string value = out.substr(at + entry.size() + 1, out.find('\n', at) - at - entry.size() - 1);
-    if (text) *text = value;
-    return std::atoi(value.c_str());
-}
-
 std::vector<double> uniformTimes(int n, double dt) {
     std::vector<double> t(n);
     for (int i = 0; i < n; ++i) t[i] = i * dt;
@@ -364,19 +347,19 @@ TEST_F(RenderRun, Mp4HasThePlannedFramesSizeAndCodec) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("11 frames 160x96"), std::string::npos) << r.err;
     std::string codec;
-    ffprobeInt(out, "codec_name", &codec);
+    testing::ffprobeInt(out, "codec_name", &codec);
     EXPECT_EQ(codec, "h264");
-    EXPECT_EQ(ffprobeInt(out, "width"), 160);
-    EXPECT_EQ(ffprobeInt(out, "height"), 96);
-    EXPECT_EQ(ffprobeInt(out, "nb_read_frames"), 11);
+    EXPECT_EQ(testing::ffprobeInt(out, "width"), 160);
+    EXPECT_EQ(testing::ffprobeInt(out, "height"), 96);
+    EXPECT_EQ(testing::ffprobeInt(out, "nb_read_frames"), 11);
     // The whole run at 10 fps, real time: frames 0 .. 1.48 s -> floor(14.8) + 1 = 15.
     const std::string gif = (dir() / "run.gif").string();
     r = testing::runCli({"render", runDir().string(), "--out", gif, "--size", "96x64", "--fps", "10", "--samples",
                          "1", "--no-shadows"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    ffprobeInt(gif, "codec_name", &codec);
+    testing::ffprobeInt(gif, "codec_name", &codec);
     EXPECT_EQ(codec, "gif");
-    EXPECT_EQ(ffprobeInt(gif, "nb_read_frames"), 15);
+    EXPECT_EQ(testing::ffprobeInt(gif, "nb_read_frames"), 15);
 }
 
 TEST_F(RenderRun, ExaggerationVisiblyChangesADeformedFrame) {
