@@ -88,8 +88,6 @@ if(EGL_FOUND AND OPENGL_FOUND)
   target_link_libraries(boresight PUBLIC PkgConfig::EGL PkgConfig::OPENGL)
   target_compile_definitions(boresight PUBLIC BORESIGHT_HAVE_EGL=1)
 endif()
-target_compile_definitions(boresight PUBLIC
-  BORESIGHT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Distributed campaigns: only src/campaign/mpi_link.cpp includes mpi.h (its
 # flags are set in src/campaign/); MPI starts only under mpirun.
 if(MPI_C_FOUND)

@@ -5,7 +5,10 @@ set(BORESIGHT_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
 add_library(boresight_test_support STATIC support/test_util.cpp)
 target_include_directories(boresight_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boresight_test_support PUBLIC boresight)
+# The source folder is compiled into the test support and the benchmarks only,
+# so that the library's objects do not depend on where the tree is checked out.
 target_compile_definitions(boresight_test_support PRIVATE
+  BORESIGHT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   BORESIGHT_BINARY="$<TARGET_FILE:boresight_cli>")
 
 function(boresight_module_tests module)
