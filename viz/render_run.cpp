@@ -156,10 +156,7 @@ RunModel loadRunModel(const RunRecord& run, bool allowChanged, const std::string
                              run.modelSha256.substr(0, 12) + "... in " + resolvedPath +
                              "): the recorded coordinates may not fit this model. Rerun the case, or pass "
                              "--allow-model-change to render anyway");
-    model::ParseOptions po;
-    for (const std::string& o : run.overrides)
-        po.overrides.push_back(model::parseOverride(o, resolvedPath + ": case: overrides"));
-    const model::ModelSpec spec = model::loadModelSpec(m.modelFile, po);
+    const model::ModelSpec spec = model::loadModel(m.modelFile, run.overrides, resolvedPath + ": case: overrides");
     m.system = model::buildSystem(spec);
     const int nq = m.system->defaultState().getNQ();
     if (nq != run.frames.nq)

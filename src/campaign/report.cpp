@@ -242,9 +242,7 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
     for (const std::string& k : order) {
         Structure& s = structs[k];
         try {
-            model::ParseOptions po;
-            for (const auto& o : s.overrides) po.overrides.push_back(model::parseOverride(o, "case overrides"));
-            const model::ModelSpec spec = model::loadModelSpec(s.modelPath, po);
+            const model::ModelSpec spec = model::loadModel(s.modelPath, s.overrides, "case overrides");
             const control::ControlConfig control = control::loadControlConfig(s.controlPath);
             auto sys = model::buildSystem(spec);
             for (double el : distinctSorted(s.elevations, kElevationTolDeg)) {

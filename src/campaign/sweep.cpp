@@ -877,9 +877,7 @@ std::string CaseChecker::check(const Sweep& sweep, const SweepCase& c, double* d
         if (auto it = cache_->specs.find(key); it != cache_->specs.end()) spec = it->second;
         else {
             try {
-                model::ParseOptions po;
-                for (const auto& o : cs.overrides) po.overrides.push_back(model::parseOverride(o, cs.file + ": overrides"));
-                spec = std::make_shared<const model::ModelSpec>(model::loadModelSpec(cs.modelPath, po));
+                spec = std::make_shared<const model::ModelSpec>(model::loadModel(cs.modelPath, cs.overrides, cs.file + ": overrides"));
                 cache_->specs[key] = spec;
             } catch (const InputError& e) {
                 cache_->specErrors[key] = e.what();

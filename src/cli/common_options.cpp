@@ -27,11 +27,12 @@ model::ParseOptions ModelOptions::parseOptions() const {
                       : missingMeshes == "skip" ? model::MissingMeshPolicy::Skip
                                                 : model::MissingMeshPolicy::Error;
     if (allowNonphysicalInertia) o.inertia = model::InertiaCheck::Warn;
-    for (const auto& s : overrides) o.overrides.push_back(model::parseOverride(s, "--set"));
     return o;
 }
 
-model::ModelSpec ModelOptions::load() const { return model::loadModelSpec(path, parseOptions()); }
+model::ModelSpec ModelOptions::load() const {
+    return model::loadModel(path, overrides, "--set", parseOptions());
+}
 
 void writeOutput(const std::string& path, const std::string& text) {
     if (path == "-") {

@@ -17,6 +17,7 @@ struct ModelOptions {
 
     /// Adds MODEL (positional), --set and --missing-meshes.
     void addTo(CLI::App& app);
+    /// Mesh and inertia policies (the overrides are applied by load()).
     model::ParseOptions parseOptions() const;
     model::ModelSpec load() const;
 };

@@ -927,4 +927,10 @@ ModelSpec loadModelSpec(const std::string& path, const ParseOptions& options) {
     return loadModelSpecFromString(text, path, dir.empty() ? "." : dir.string(), options);
 }
 
+ModelSpec loadModel(const std::string& path, const std::vector<std::string>& overrides, const std::string& origin,
+                    ParseOptions options) {
+    for (const auto& o : overrides) options.overrides.push_back(parseOverride(o, origin));
+    return loadModelSpec(path, options);
+}
+
 }  // namespace boresight::model

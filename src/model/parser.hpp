@@ -42,6 +42,14 @@ struct ParseOptions {
 /// reason) for any invalid content.
 ModelSpec loadModelSpec(const std::string& path, const ParseOptions& options = {});
 
+/// The one model loader: read a model file with what-if overrides given as
+/// "PATH=VALUE" texts (parseOverride). `origin` names where the overrides come
+/// from in messages (a case file's `overrides:` entry, `--set`). Other options
+/// (mesh policy, inertia check) from `options`; its own overrides are applied
+/// first.
+ModelSpec loadModel(const std::string& path, const std::vector<std::string>& overrides = {},
+                    const std::string& origin = "--set", ParseOptions options = {});
+
 /// Same from text; `label` names the document in messages and `baseDir`
 /// resolves relative mesh paths.
 ModelSpec loadModelSpecFromString(const std::string& xml, const std::string& label,

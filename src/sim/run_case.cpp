@@ -12,11 +12,7 @@ namespace boresight::sim {
 
 namespace {
 
-model::ModelSpec loadCaseModel(const CaseSpec& c) {
-    model::ParseOptions po;
-    for (const auto& o : c.overrides) po.overrides.push_back(model::parseOverride(o, c.file + ": overrides"));
-    return model::loadModelSpec(c.modelPath, po);
-}
+model::ModelSpec loadCaseModel(const CaseSpec& c) { return model::loadModel(c.modelPath, c.overrides, c.file + ": overrides"); }
 
 }  // namespace
 
