@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
         const fs::path runDir = dir / "run";
         sim::writeRunDirectory(runDir.string(), c, r.result, r.provenance);
         std::printf("bench_render: run of %s, %.2f s simulated (status %s) in %.2f s\n", modelPath.c_str(), runS,
-                    r.result.status.c_str(), seconds(t0));
+                    sim::runStatusName(r.result.status), seconds(t0));
 
         const viz::RunRecord run = viz::loadRunRecord(runDir.string());
         const viz::RunModel model = viz::loadRunModel(run, false);

@@ -67,8 +67,9 @@ Timed runTimed(const fs::path& casePath, const fs::path& runDir) {
     Timed t{sim::runCase(c), 0};
     sim::writeRunDirectory(runDir.string(), c, t.run.result, t.run.provenance);
     t.commandWallS = seconds(t0);
-    if (t.run.result.status != "ok")
-        throw std::runtime_error(casePath.string() + ": run " + t.run.result.status + ": " + t.run.result.error);
+    if (!t.run.result.ok())
+        throw std::runtime_error(casePath.string() + ": run " + sim::runStatusName(t.run.result.status) + ": " +
+                                 t.run.result.error);
     return t;
 }
 

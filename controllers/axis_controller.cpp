@@ -1,5 +1,6 @@
 #include "controllers/axis_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace boresight::control {
@@ -39,48 +40,50 @@ AxisController::AxisController(const AxisConfig& config, double T, double torque
     x_ = Eigen::VectorXd::Zero(2 + 2 * static_cast<int>(filters_.size()));
 }
 
-double AxisController::filterChain(double u, Eigen::VectorXd& xn) const {
-    // Direct form II transposed; states (s1, s2) per section.
-    double v = u;
-    for (std::size_t i = 0; i < filters_.size(); ++i) {
-        const Biquad& b = filters_[i];
-        const int k = 2 + 2 * static_cast<int>(i);
-        const double y = b.b0 * v + x_(k);
-        xn(k) = b.b1 * v - b.a1 * y + x_(k + 1);
-        xn(k + 1) = b.b2 * v - b.a2 * y;
-        v = y;
-    }
-    return v;
+double AxisController::step(const AxisInputs& in) {
+    return step(in, x_.data(), &saturated_);
 }
 
-double AxisController::step(const AxisInputs& in) {
-    Eigen::VectorXd xn = x_;
+double AxisController::step(const AxisInputs& in, double* x, bool* saturatedOut) const {
     const double ep = in.command - in.encoder;
-    double vd = cfg_.positionKp * ep + cfg_.positionKi * x_(0) + cfg_.ffVelocity * in.commandRate;
+    double vd = cfg_.positionKp * ep + cfg_.positionKi * x[0] + cfg_.ffVelocity * in.commandRate;
     bool rateClamped = false;
     if (cfg_.rateLimit > 0 && std::abs(vd) > cfg_.rateLimit) {
         vd = std::copysign(cfg_.rateLimit, vd);
         rateClamped = true;
     }
     const double ev = vd - in.motorRate;
-    const double u = cfg_.velocityKp * (ev + cfg_.velocityKi * x_(1));
-    double tau = filterChain(u, xn) + cfg_.ffAcceleration * inertia_ * in.commandAcc;
-    saturated_ = false;
+    const double u = cfg_.velocityKp * (ev + cfg_.velocityKi * x[1]);
+    // Filter chain, direct form II transposed, states (s1, s2) per section,
+    // updated in place (s1 uses the old s2, so s1 first).
+    double v = u;
+    for (std::size_t i = 0; i < filters_.size(); ++i) {
+        const Biquad& b = filters_[i];
+        double* sec = x + 2 + 2 * i;
+        const double y = b.b0 * v + sec[0];
+        sec[0] = b.b1 * v - b.a1 * y + sec[1];
+        sec[1] = b.b2 * v - b.a2 * y;
+        v = y;
+    }
+    double tau = v + cfg_.ffAcceleration * inertia_ * in.commandAcc;
+    bool saturated = false;
     if (torqueLimit_ > 0 && std::abs(tau) > torqueLimit_) {
         tau = std::copysign(torqueLimit_, tau);
-        saturated_ = true;
+        saturated = true;
     }
     // Conditional integration: no integration that would push further into a limit.
-    const bool holdV = saturated_ && ev * tau > 0;
+    const bool holdV = saturated && ev * tau > 0;
     const bool holdP = (rateClamped && ep * vd > 0) || holdV;
-    xn(0) = x_(0) + (holdP ? 0.0 : T_ * ep);
-    xn(1) = x_(1) + (holdV ? 0.0 : T_ * ev);
-    x_ = xn;
+    x[0] += holdP ? 0.0 : T_ * ep;
+    x[1] += holdV ? 0.0 : T_ * ev;
+    if (saturatedOut) *saturatedOut = saturated;
     return tau;
 }
 
-bool AxisController::preloadTorque(double torque) {
-    x_.setZero();
+bool AxisController::preloadTorque(double torque) { return preloadTorque(torque, x_.data()); }
+
+bool AxisController::preloadTorque(double torque, double* x) const {
+    std::fill(x, x + numStates(), 0.0);
     // Steady state of each filter for a constant input u: output = DC gain * u;
     // states from y = b0 u + s1, s2 = b2 u - a2 y, s1 = b1 u - a1 y + s2.
     double dc = 1.0;
@@ -88,8 +91,8 @@ bool AxisController::preloadTorque(double torque) {
     if (torque == 0) return true;
     if (cfg_.velocityKp <= 0 || dc == 0) return false;
     const double u = torque / dc;
-    if (cfg_.velocityKi > 0) x_(1) = u / (cfg_.velocityKp * cfg_.velocityKi);
-    else if (cfg_.positionKi > 0) x_(0) = u / (cfg_.velocityKp * cfg_.positionKi);  // vd = u / Kv at rest
+    if (cfg_.velocityKi > 0) x[1] = u / (cfg_.velocityKp * cfg_.velocityKi);
+    else if (cfg_.positionKi > 0) x[0] = u / (cfg_.velocityKp * cfg_.positionKi);  // vd = u / Kv at rest
     else return false;
     double v = u;
     for (std::size_t i = 0; i < filters_.size(); ++i) {
@@ -97,8 +100,8 @@ bool AxisController::preloadTorque(double torque) {
         const double g = (b.b0 + b.b1 + b.b2) / (1 + b.a1 + b.a2);
         const double y = g * v;
         const int k = 2 + 2 * static_cast<int>(i);
-        x_(k + 1) = b.b2 * v - b.a2 * y;
-        x_(k) = b.b1 * v - b.a1 * y + x_(k + 1);
+        x[k + 1] = b.b2 * v - b.a2 * y;
+        x[k] = b.b1 * v - b.a1 * y + x[k + 1];
         v = y;
     }
     return true;

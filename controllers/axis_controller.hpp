@@ -50,6 +50,18 @@ public:
     /// One sample: returns the torque command (N m, load side) and advances the state.
     double step(const AxisInputs& in);
 
+    /// The same sample on a state held elsewhere (a run keeps it in the
+    /// Simbody State): `x` has numStates() entries and is advanced in place;
+    /// `saturated` (optional) gets whether the torque limit clipped. No heap
+    /// allocation; the controller itself is not changed.
+    double step(const AxisInputs& in, double* x, bool* saturated = nullptr) const;
+
+    /// Number of controller states: 2 integrators + 2 per filter section.
+    int numStates() const { return static_cast<int>(x_.size()); }
+
+    /// preloadTorque on a state held elsewhere (numStates() entries).
+    bool preloadTorque(double torque, double* x) const;
+
     /// Preload the integrators so that the output equals `torque` with zero
     /// errors (start from a static equilibrium without a transient): the
     /// velocity integrator, or with a P velocity loop the position integrator.
@@ -72,7 +84,6 @@ public:
     double inertia() const { return inertia_; }
 
 private:
-    double filterChain(double u, Eigen::VectorXd& xnext) const;
     AxisConfig cfg_;
     double T_, torqueLimit_, inertia_;
     std::vector<Biquad> filters_;

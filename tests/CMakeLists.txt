@@ -32,3 +32,6 @@ endfunction()
 foreach(module common model linear sim pointing scan campaign controllers wind viz cli)
   boresight_module_tests(${module})
 endforeach()
+# tests/sim/test_step_allocations.cpp attributes heap allocations to their
+# callers by symbol name: the binary's own symbols must be visible to dladdr.
+target_link_options(tests_sim PRIVATE -rdynamic)

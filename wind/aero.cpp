@@ -9,6 +9,12 @@ namespace boresight::wind {
 using SimTK::Vec3;
 
 std::vector<double> interpolateCoefficients(const model::AeroSpec& a, double angle) {
+    std::vector<double> out(a.c.size());
+    interpolateCoefficients(a, angle, out.data());
+    return out;
+}
+
+void interpolateCoefficients(const model::AeroSpec& a, double angle, double* out) {
     const std::vector<double>& x = a.angle;
     if (a.kind == model::AeroKind::Bluff) {
         angle = std::fmod(angle, 2 * M_PI);
@@ -19,22 +25,34 @@ std::vector<double> interpolateCoefficients(const model::AeroSpec& a, double ang
     std::size_t i = 0;
     while (i + 2 < x.size() && angle > x[i + 1]) ++i;
     const double f = std::min(1.0, std::max(0.0, (angle - x[i]) / (x[i + 1] - x[i])));
-    std::vector<double> out(a.c.size());
     for (std::size_t k = 0; k < a.c.size(); ++k) out[k] = a.c[k][i] + f * (a.c[k][i + 1] - a.c[k][i]);
-    return out;
 }
 
 AeroForce::AeroForce(const model::BuiltSystem& sys, std::shared_ptr<const WindField> wind, const AeroSettings& settings)
-    : sys_(sys), wind_(std::move(wind)), settings_(settings) {
-    for (const auto& a : sys.spec().aero) {
+    : sys_(sys), fixedWind_(std::move(wind)) {
+    fixed_.wind = fixedWind_.get();
+    fixed_.settings = settings;
+    source_ = [this](const SimTK::State&) { return &fixed_; };
+    addElements();
+}
+
+AeroForce::AeroForce(const model::BuiltSystem& sys, AeroInputSource source) : sys_(sys), source_(std::move(source)) {
+    addElements();
+}
+
+void AeroForce::addElements() {
+    const model::ModelSpec& spec = sys_.spec();
+    for (const auto& a : spec.aero) {
+        if (a.c.size() > static_cast<std::size_t>(kMaxAeroCoefficients))
+            throw InputError(spec.file, "line " + std::to_string(a.line), "more than 6 coefficient columns");
         Element e;
         e.spec = &a;
         if (a.kind == model::AeroKind::Member) {
-            for (const auto& b : sys.beams)
+            for (const auto& b : sys_.beams)
                 if (b.beam == a.beam) e.beam = &b;
-            if (!e.beam) throw InputError(sys.spec().file, "line " + std::to_string(a.line), "unknown beam '" + a.beam + "'");
+            if (!e.beam) throw InputError(spec.file, "line " + std::to_string(a.line), "unknown beam '" + a.beam + "'");
         } else {
-            e.body = sys.linkBodies.at(a.link);
+            e.body = sys_.linkBodies.at(a.link);
             e.X_BA = a.X_LA;
         }
         elements_.push_back(e);
@@ -43,8 +61,12 @@ AeroForce::AeroForce(const model::BuiltSystem& sys, std::shared_ptr<const WindFi
 
 void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& F, SimTK::Vector_<Vec3>&,
                           SimTK::Vector&) const {
+    const AeroInput* in = source_(s);
+    if (!in || !in->wind) return;
+    const WindField& wind = *in->wind;
+    const AeroSettings& settings = in->settings;
     const double t = s.getTime();
-    const double rho = settings_.airDensity;
+    const double rho = settings.airDensity;
     for (const Element& e : elements_) {
         const model::AeroSpec& a = *e.spec;
         if (a.kind == model::AeroKind::Member) {
@@ -58,8 +80,8 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
                 const double len = axis.norm();
                 if (!(len > 0)) continue;
                 const Vec3 tt = axis / len;
-                Vec3 v = wind_->velocity(0.5 * (p0 + p1), t);
-                if (settings_.relativeVelocity)
+                Vec3 v = wind.velocity(0.5 * (p0 + p1), t);
+                if (settings.relativeVelocity)
                     v -= 0.5 * (b0.findStationVelocityInGround(s, nodes[k].station) +
                                 b1.findStationVelocityInGround(s, nodes[k + 1].station));
                 const Vec3 vn = v - (~v * tt) * tt;
@@ -71,8 +93,8 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
         }
         const SimTK::MobilizedBody& mb = sys_.matter.getMobilizedBody(e.body);
         const SimTK::Transform X_GA = mb.getBodyTransform(s) * e.X_BA;
-        Vec3 v = wind_->velocity(X_GA.p(), t);
-        if (settings_.relativeVelocity) v -= mb.findStationVelocityInGround(s, e.X_BA.p());
+        Vec3 v = wind.velocity(X_GA.p(), t);
+        if (settings.relativeVelocity) v -= mb.findStationVelocityInGround(s, e.X_BA.p());
         const double speed = v.norm();
         if (!(speed > 1e-9)) continue;
         const double q = 0.5 * rho * speed * speed;
@@ -87,13 +109,15 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
             Vec3 n = dir - (~dir * x) * x;
             const double nn = n.norm();
             n = nn > 1e-12 ? n / nn : Vec3(0);
-            const std::vector<double> c = interpolateCoefficients(a, theta);
+            double c[kMaxAeroCoefficients];
+            interpolateCoefficients(a, theta, c);
             force = q * a.area * (c[0] * x + c[1] * n);
             torque = q * a.area * a.length * c[2] * SimTK::cross(x, n);
         } else {
             const Vec3 dA = ~X_GA.R() * dir;
             const double beta = std::atan2(-dA[1], -dA[0]);
-            const std::vector<double> c = interpolateCoefficients(a, beta);
+            double c[kMaxAeroCoefficients];
+            interpolateCoefficients(a, beta, c);
             force = X_GA.R() * (q * a.area * Vec3(c[0], c[1], c[2]));
             torque = X_GA.R() * (q * a.area * a.length * Vec3(c[3], c[4], c[5]));
         }

@@ -16,6 +16,7 @@
 //   drag   : F = q A cd e at the reference point (isotropic)
 #include <Simbody.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,13 +30,30 @@ struct AeroSettings {
     bool relativeVelocity = true;  // subtract the body velocity (aerodynamic damping)
 };
 
+/// Most coefficients a table has (bluff: cx, cy, cz, cmx, cmy, cmz).
+inline constexpr int kMaxAeroCoefficients = 6;
+
 /// Interpolated coefficients of a table at an angle (rad, linear; periodic
 /// for bluff tables).
 std::vector<double> interpolateCoefficients(const model::AeroSpec& a, double angle);
+/// Same into `out` (a.c.size() <= kMaxAeroCoefficients values), no allocation.
+void interpolateCoefficients(const model::AeroSpec& a, double angle, double* out);
+
+/// The wind that loads the structure at a state, and how: a run keeps it in
+/// its per-run data so that one built system serves many runs.
+struct AeroInput {
+    const WindField* wind = nullptr;   // null: no wind, no force
+    AeroSettings settings;
+};
+/// Finds the AeroInput of a state (null: no wind). Must not allocate.
+using AeroInputSource = std::function<const AeroInput*(const SimTK::State&)>;
 
 class AeroForce : public SimTK::Force::Custom::Implementation {
 public:
+    /// One wind for every state (tests, fixed cases).
     AeroForce(const model::BuiltSystem& sys, std::shared_ptr<const WindField> wind, const AeroSettings& settings);
+    /// The wind of each state from `source` (a run's data).
+    AeroForce(const model::BuiltSystem& sys, AeroInputSource source);
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                    SimTK::Vector&) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -51,9 +69,11 @@ private:
         SimTK::Transform X_BA;
         const model::BeamLayout* beam = nullptr;
     };
+    void addElements();
     const model::BuiltSystem& sys_;
-    std::shared_ptr<const WindField> wind_;
-    AeroSettings settings_;
+    std::shared_ptr<const WindField> fixedWind_;  // the one-wind constructor's
+    AeroInput fixed_;
+    AeroInputSource source_;
     std::vector<Element> elements_;
 };
 

@@ -263,8 +263,9 @@ Calibration calibrate(const Sweep& sweep, const SweepCase& c, double simulatedS)
     cal.simulatedS = run.result.simulatedS;
     cal.realTimeFactor = run.result.wallS > 0 ? run.result.simulatedS / run.result.wallS : 0;
     cal.overheadS = std::max(0.0, total - run.result.wallS);
-    if (run.result.status != "ok")
-        throw RunError("calibration run of '" + c.name + "' " + run.result.status + ": " + run.result.error);
+    if (!run.result.ok())
+        throw RunError("calibration run of '" + c.name + "' " + sim::runStatusName(run.result.status) + ": " +
+                       run.result.error);
     return cal;
 }
 

@@ -14,6 +14,7 @@
 #include "controllers/control_config.hpp"
 #include "src/model/parser.hpp"
 #include "src/scan/scan_spec.hpp"
+#include "src/sim/prepare.hpp"
 #include "src/sim/scan_case.hpp"
 #include "wind/wind_case.hpp"
 
@@ -860,8 +861,7 @@ sim::CaseSpec makeCaseSpec(const Sweep& sweep, const SweepCase& c) {
 }
 
 struct CaseChecker::Cache {
-    std::map<std::string, std::shared_ptr<const model::ModelSpec>> specs;  // by model path + overrides
-    std::map<std::string, std::string> specErrors;
+    sim::ModelCache models;  // each model, controller file and built system once
 };
 
 CaseChecker::CaseChecker() : cache_(std::make_unique<Cache>()) {}
@@ -869,55 +869,7 @@ CaseChecker::~CaseChecker() = default;
 
 std::string CaseChecker::check(const Sweep& sweep, const SweepCase& c, double* durationS) {
     try {
-        const sim::CaseSpec cs = makeCaseSpec(sweep, c);
-        // The model with the case's overrides, as runCase loads it.
-        const std::string key = nlohmann::json({cs.modelPath, cs.overrides}).dump();
-        if (auto err = cache_->specErrors.find(key); err != cache_->specErrors.end()) return err->second;
-        std::shared_ptr<const model::ModelSpec> spec;
-        if (auto it = cache_->specs.find(key); it != cache_->specs.end()) spec = it->second;
-        else {
-            try {
-                spec = std::make_shared<const model::ModelSpec>(model::loadModel(cs.modelPath, cs.overrides, cs.file + ": overrides"));
-                cache_->specs[key] = spec;
-            } catch (const InputError& e) {
-                cache_->specErrors[key] = e.what();
-                return e.what();
-            }
-        }
-        control::loadControlConfig(cs.controlPath);
-        // The pose within the drive joints' limits (scans check their whole range below).
-        if (!cs.scan) {
-            for (const char* axis : {"az", "el"}) {
-                const model::JointSpec* j = spec->driveJoint(axis);
-                const double angle = std::string(axis) == "az" ? cs.azimuth : cs.elevation;
-                if (j && j->hasLimits && (angle < j->lower - 1e-12 || angle > j->upper + 1e-12))
-                    throw InputError(cs.file, std::string("pose.") + (std::string(axis) == "az" ? "azimuth" : "elevation") + "_deg",
-                                     formatNumber(angle * 180 / M_PI) + " deg is outside the limits [" +
-                                         formatNumber(j->lower * 180 / M_PI) + ", " + formatNumber(j->upper * 180 / M_PI) +
-                                         "] deg of the " + axis + " joint '" + j->name + "' of " + spec->file);
-            }
-        }
-        double duration = cs.durationS;
-        if (cs.scan) {
-            const sim::ScanCase sc = sim::makeScanCase(cs, *spec);
-            const double scanS = sc.trajectory->getDuration();
-            if (duration <= 0) duration = scanS;
-            else if (duration > scanS + 1e-9)
-                cs.scan->fail("duration_s " + formatNumber(duration) + " s is longer than the scan (" +
-                              formatNumber(scanS) + " s); shorten it, leave it out, or add repetitions");
-            if (cs.settlingS >= duration)
-                cs.scan->fail("settling_s is not shorter than the scan's " + formatNumber(duration) + " s");
-        }
-        if (cs.wind) {
-            if (spec->aero.empty())
-                cs.wind->fail("the case has wind but the model has no <bs:aero> elements: no wind loads");
-            // Synthetic series are checked on 1 s (building 1000 s would cost more than the check is worth).
-            const bool synthetic = cs.wind->getString("source", "") == "synthetic";
-            wind::makeWindCase(*cs.wind, cs.azimuth, synthetic ? std::min(duration, 1.0) : duration, cs.seed,
-                               fs::path(cs.file).parent_path().string());
-        }
-        if (durationS) *durationS = duration;
-        return "";
+        return sim::checkCase(makeCaseSpec(sweep, c), &cache_->models, durationS);
     } catch (const InputError& e) {
         return e.what();
     }

@@ -79,12 +79,12 @@ nlohmann::json canonicalJson(const YAML::Node& node);
 /// its path). Key order and number spelling do not change the id.
 std::string caseId(const nlohmann::json& caseJson, const std::string& dir);
 
-/// Checks cases as `boresight run` would before running them, without
-/// simulating: the case keys and values (sim::parseCase), the model file with
-/// the case's overrides (parsed once per model and override set), the scan
-/// section and its trajectory within the model's axis limits at the case's
-/// elevation (sim::makeScanCase: refused scans are found here), and the wind
-/// section (wind::makeWindCase; a synthetic series is built for 1 s only).
+/// Checks cases exactly as `boresight run` does before running them, without
+/// simulating: the case keys and values (sim::parseCase), then the compile
+/// step sim::prepareCase in Check mode (model with overrides, controller file,
+/// pose, scan trajectory and duration, wind section - a synthetic series is
+/// built for 1 s only -, output rate, statistics window). Models, controller
+/// files and built systems are kept for the checker's lifetime.
 class CaseChecker {
 public:
     CaseChecker();

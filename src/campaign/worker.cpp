@@ -111,9 +111,11 @@ CaseResult executeCase(const CaseTask& task, const std::string& workerLabel, sim
     const auto t0 = std::chrono::steady_clock::now();
     try {
         sim::CaseSpec c = parseCaseText(task.caseYaml, task.label, task.baseDir);
-        const sim::CaseRun run = sim::runCase(c, {}, cache);
+        sim::PrepareOptions po;
+        po.cache = cache;
+        const sim::CaseRun run = sim::runCase(c, {}, po);
         r.summary = sim::summaryJson(c, run.result);
-        r.runStatus = run.result.status;
+        r.runStatus = sim::runStatusName(run.result.status);
         r.error = run.result.error;
         sim::writeRunDirectory(task.runDir, c, run.result, run.provenance);
         r.runDir = task.runDirRelative;

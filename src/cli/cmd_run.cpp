@@ -20,17 +20,14 @@ namespace {
 struct RunArgs {
     std::string casePath, out;
     double duration = 0;
+    bool durationGiven = false;
     bool quiet = false;
 };
 
 void run(const RunArgs& a) {
-    sim::CaseSpec c = sim::loadCase(a.casePath);
-    if (a.duration > 0) {
-        c.durationS = a.duration;
-        if (c.settlingS >= c.durationS)
-            throw InputError("--duration", "", "shorter than the case's settling window (" +
-                                                  std::to_string(c.settlingS) + " s)");
-    }
+    const sim::CaseSpec c = sim::loadCase(a.casePath);
+    sim::PrepareOptions po;
+    if (a.durationGiven) po.durationS = a.duration;
     const std::string out = a.out.empty() ? (fs::path("runs") / c.name).string() : a.out;
     sim::checkRunDirectory(out, a.out.empty() ? "run directory" : "--out");
     Progress progress(c.name, a.quiet);
@@ -39,21 +36,21 @@ void run(const RunArgs& a) {
         std::snprintf(detail, sizeof detail, "t=%.1f/%.1f s RTF %.1f", t, total, wall > 0 ? t / wall : 0.0);
         const double rtf = wall > 0 ? t / wall : 0;
         progress.update(t / total, detail, rtf > 0 ? (total - t) / rtf : -1);
-    });
-    const std::string dir = sim::writeRunDirectory(out, c, r.result, r.provenance);
+    }, po);
+    const std::string dir = sim::writeRunDirectory(out, r.prepared.spec, r.result, r.provenance);
     const auto& res = r.result;
     char line[512];
     std::snprintf(line, sizeof line,
                   "%s: %s, %.1f s simulated in %.1f s (RTF %.1f); dynamic PE XEL %.4f EL %.4f arcsec "
                   "(control %.4f / %.4f, residual %.4f / %.4f) -> %s",
-                  c.name.c_str(), res.status.c_str(), res.simulatedS, res.wallS,
+                  c.name.c_str(), sim::runStatusName(res.status), res.simulatedS, res.wallS,
                   res.wallS > 0 ? res.simulatedS / res.wallS : 0.0, units::radToArcsec(res.total.xel.dynamic),
                   units::radToArcsec(res.total.el.dynamic), units::radToArcsec(res.control.xel.dynamic),
                   units::radToArcsec(res.control.el.dynamic), units::radToArcsec(res.residual.xel.dynamic),
                   units::radToArcsec(res.residual.el.dynamic), dir.c_str());
     progress.finish(line);
     for (const auto& w : res.warnings) std::cerr << "boresight: warning: " << w << "\n";
-    if (res.status != "ok") {
+    if (!res.ok()) {
         std::cerr << "boresight: " << res.error << " (partial time series kept in " << dir << ")\n";
         exitCode() = kExitRunFailure;
     }
@@ -72,10 +69,13 @@ CommandRegistrar reg(40, [](CLI::App& app) {
         "run directory. Case format: docs/case-format.md.");
     cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
     cmd->add_option("--out", args->out, "Run directory (default: runs/<case name>); replaced when the run completes");
-    cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0)")
-        ->check(CLI::PositiveNumber);
+    CLI::Option* duration =
+        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0; checked with the case)");
     cmd->add_flag("--quiet", args->quiet, "No progress bar; only the final line");
-    cmd->callback([args]() { run(*args); });
+    cmd->callback([args, duration]() {
+        args->durationGiven = duration->count() > 0;
+        run(*args);
+    });
 
     auto ex = std::make_shared<ExportArgs>();
     CLI::App* exp = app.add_subcommand("export-csv", "Export the recorded signals of a run (timeseries.h5) as CSV, "

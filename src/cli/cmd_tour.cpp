@@ -198,7 +198,7 @@ sim::RunResult runTourCase(TourContext& t, const std::string& name, const std::s
     });
     if (progress.live()) progress.finish("");
     runDir = sim::writeRunDirectory((t.dir / "runs" / name).string(), c, r.result, r.provenance);
-    if (r.result.status != "ok") throw RunError(name + ": " + r.result.error);
+    if (!r.result.ok()) throw RunError(name + ": " + r.result.error);
     std::cout << "  " << name << ": " << fixed(r.result.simulatedS, 0) << " s simulated in " << fixed(r.result.wallS, 1)
               << " s, dynamic PE XEL " << arcsec(r.result.total.xel.dynamic) << "\" EL "
               << arcsec(r.result.total.el.dynamic) << "\"\n";

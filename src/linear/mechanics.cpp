@@ -44,8 +44,8 @@ std::vector<std::string> dofNames(const BuiltSystem& sys, const SimTK::State& s)
     return names;
 }
 
-SimTK::State poseState(const BuiltSystem& sys, const AxisPose& pose) {
-    SimTK::State s = sys.defaultState();
+SimTK::State poseState(const BuiltSystem& sys, const AxisPose& pose, const SimTK::State* from) {
+    SimTK::State s = from ? *from : sys.defaultState();
     for (const auto& d : sys.drives) {
         const double angle = d.axis == "az" ? pose.azimuth : pose.elevation;
         const model::JointSpec* j = sys.spec().findJoint(d.joint);
@@ -112,7 +112,7 @@ MechanicalModel linearizeMechanics(const BuiltSystem& sys, const SimTK::State& s
 }
 
 Equilibrium findEquilibrium(const BuiltSystem& sys, const AxisPose& pose, const EquilibriumOptions& opt) {
-    SimTK::State s = poseState(sys, pose);
+    SimTK::State s = poseState(sys, pose, opt.initial);
     const int n = s.getNU();
     // Motor dofs are replaced by the encoder condition; their force residual
     // is carried by the holding torque.

@@ -23,6 +23,9 @@ struct AxisPose {
 };
 
 struct EquilibriumOptions {
+    /// State to start from (a run's, whose discrete variables carry its
+    /// per-run data); default: the system's default state.
+    const SimTK::State* initial = nullptr;
     int maxIterations = 30;
     double tolerance = 1e-11;   // on the Newton step (rad or m)
 };
@@ -42,8 +45,9 @@ Equilibrium findEquilibrium(const model::BuiltSystem& sys, const AxisPose& pose,
                             const EquilibriumOptions& options = {});
 
 /// Initial state with the axis coordinates set (motor angle = command, all
-/// other coordinates 0), before equilibrium.
-SimTK::State poseState(const model::BuiltSystem& sys, const AxisPose& pose);
+/// other coordinates 0), before equilibrium; from `from` (default: the
+/// system's default state).
+SimTK::State poseState(const model::BuiltSystem& sys, const AxisPose& pose, const SimTK::State* from = nullptr);
 
 /// Generalized force F(q,u) = applied - inertial bias, with `extraMobility`
 /// added to the applied mobility forces (e.g. holding torques).

@@ -1,5 +1,6 @@
 #include "src/pointing/optics.hpp"
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -72,17 +73,22 @@ bool hitConic(const Transform& X_GS, double c, double K, Ray& ray, Vec3& hit) {
     return true;
 }
 
+/// Poses of the optical surfaces at a state; fixed storage (traced at every
+/// control sample, no allocation).
 struct SurfacesNow {
     Transform m1, m2;
-    std::vector<Transform> folds;
+    std::array<Transform, kMaxFolds> foldPoses;
+    std::size_t foldCount = 0;
     Vec3 receiver;
+    const Transform* begin() const { return foldPoses.data(); }
+    const Transform* end() const { return foldPoses.data() + foldCount; }
 };
 
 SurfacesNow posesAt(const model::BuiltSystem& sys, const Optics& o, const SimTK::State& s) {
     SurfacesNow n;
     n.m1 = surfacePose(sys, o.m1, s);
     n.m2 = surfacePose(sys, o.m2, s);
-    for (const auto& f : o.folds) n.folds.push_back(surfacePose(sys, f, s));
+    for (const auto& f : o.folds) n.foldPoses[n.foldCount++] = surfacePose(sys, f, s);
     n.receiver = sys.matter.getMobilizedBody(o.receiverBody).getBodyTransform(s) * o.p_BR;
     return n;
 }
@@ -91,7 +97,7 @@ SurfacesNow posesAt(const model::BuiltSystem& sys, const Optics& o, const SimTK:
 /// ray leaving M2 (false on a miss).
 bool traceToM1(const Optics& o, const SurfacesNow& g, const Vec3& d0, Ray& out, Vec3& hitM2) {
     Ray r{g.receiver, d0};
-    for (const Transform& f : g.folds) {
+    for (const Transform& f : g) {
         const Vec3 n = f.R().col(2).asVec3();
         const double dn = ~r.d * n;
         if (std::abs(dn) < 1e-12) return false;
@@ -126,7 +132,7 @@ ChiefRay traceChiefRay(const model::BuiltSystem& sys, const Optics& o, const Sim
     const SurfacesNow g = posesAt(sys, o, s);
     const Vec3 v1 = g.m1.p();
     // Initial guess: towards the first fold, or M2's vertex.
-    const Vec3 aim = g.folds.empty() ? g.m2.p() : g.folds.front().p();
+    const Vec3 aim = g.foldCount == 0 ? g.m2.p() : g.foldPoses[0].p();
     Vec3 d = aim - g.receiver;
     d = d / d.norm();
     const Vec3 u1 = SimTK::UnitVec3(d).perp().asVec3();
@@ -190,6 +196,10 @@ Optics resolveOptics(const model::BuiltSystem& sys) {
     Optics o;
     o.m1 = makeSurface(sys, os.m1);
     o.m2 = makeSurface(sys, os.m2);
+    if (os.folds.size() > kMaxFolds)
+        throw InputError(spec.file, where,
+                         std::to_string(os.folds.size()) + " fold mirrors; at most " + std::to_string(kMaxFolds) +
+                             " are supported");
     for (const auto& f : os.folds) o.folds.push_back(makeSurface(sys, f));
     o.receiverBody = sys.linkBodies.at(os.receiver.link);
     o.p_BR = os.receiver.X_LS.p();
@@ -222,7 +232,7 @@ Optics resolveOptics(const model::BuiltSystem& sys) {
     // Path from M2 to the receiver through the fold origins.
     double path = 0;
     Vec3 prev = g.m2.p();
-    for (const auto& f : g.folds) {
+    for (const Transform& f : g) {
         path += (f.p() - prev).norm();
         prev = f.p();
     }

@@ -25,6 +25,9 @@ struct Surface {
     double conic = 0;
 };
 
+/// Most fold mirrors between M2 and the receiver.
+inline constexpr std::size_t kMaxFolds = 8;
+
 /// Optics of a built system, resolved once.
 struct Optics {
     Surface m1, m2;

@@ -75,7 +75,7 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
     nlohmann::json j;
     j["case"] = c.name;
     j["type"] = caseTypeName(c.type);
-    j["status"] = r.status;
+    j["status"] = runStatusName(r.status);
     j["error"] = r.error.empty() ? nlohmann::json() : nlohmann::json(r.error);
     j["warnings"] = r.warnings;
     // Degrees as given (60, not 59.99999999999999 after deg -> rad -> deg).
@@ -107,7 +107,7 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
         H5::H5File file(out.tempPath().string(), H5F_ACC_TRUNC);
         writeAttr(file, "boresight_version", std::string(kVersion) + " (" + kGitCommit + ")");
         writeAttr(file, "case", c.name);
-        writeAttr(file, "status", r.status);
+        writeAttr(file, "status", std::string(runStatusName(r.status)));
         H5::Group ts = file.createGroup("/timeseries");
         const Recording& rec = r.recording;
         for (std::size_t i = 0; i < rec.names.size(); ++i) writeVector(ts, rec.names[i], rec.channels[i], rec.units[i]);
@@ -117,16 +117,11 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
         writeAttr(ts, "columns", order);
         H5::Group fr = file.createGroup("/frames");
         writeVector(fr, "t", rec.frameTime, "s");
-        const hsize_t nf = rec.frameQ.size(), nq = rec.frameQ.empty() ? 0 : rec.frameQ[0].size();
+        const hsize_t nf = rec.frames(), nq = rec.frames() ? static_cast<hsize_t>(rec.frameNq) : 0;
         hsize_t dims[2] = {nf, nq};
         H5::DataSpace space(2, dims);
         H5::DataSet q = fr.createDataSet("q", H5::PredType::NATIVE_DOUBLE, space);
-        if (nf > 0 && nq > 0) {
-            std::vector<double> flat;
-            flat.reserve(nf * nq);
-            for (const auto& row : rec.frameQ) flat.insert(flat.end(), row.begin(), row.end());
-            q.write(flat.data(), H5::PredType::NATIVE_DOUBLE);
-        }
+        if (nf > 0 && nq > 0) q.write(rec.frameQ.data(), H5::PredType::NATIVE_DOUBLE);
         writeAttr(q, "units", "generalized coordinates of the model (rad, m), Simbody order");
         file.close();
     } catch (const H5::Exception& e) {
@@ -200,7 +195,7 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
     y << YAML::Key << "seed" << YAML::Value << c.seed;
     y << YAML::Key << "integrator" << YAML::Value << YAML::DoubleQuoted << r.integratorDescription;
     y << YAML::Key << "wall_s" << YAML::Value << r.wallS;
-    y << YAML::Key << "status" << YAML::Value << YAML::DoubleQuoted << r.status;
+    y << YAML::Key << "status" << YAML::Value << YAML::DoubleQuoted << runStatusName(r.status);
     y << YAML::EndMap;
     y << YAML::Key << "case_file" << YAML::Value << YAML::DoubleQuoted << fs::absolute(c.file).string();
     y << YAML::Key << "case" << YAML::Value << (literal ? YAML::Literal : YAML::DoubleQuoted) << c.yamlText;

@@ -10,16 +10,10 @@
 
 #include <string>
 
+#include "src/sim/provenance.hpp"
 #include "src/sim/simulation.hpp"
 
 namespace boresight::sim {
-
-struct Provenance {
-    std::string modelFile, modelSha256, controlFile, controlSha256;
-    std::string version, gitCommit, startedUtc, host;
-};
-
-Provenance collectProvenance(const CaseSpec& c);
 
 /// summary.json content.
 nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r);

@@ -5,6 +5,7 @@
 
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "src/sim/prepare.hpp"
 
 namespace boresight::sim {
 

@@ -7,7 +7,6 @@
 #include "src/scan/trajectory.hpp"
 #include "src/sim/case_spec.hpp"
 #include "src/sim/servo.hpp"
-#include "src/sim/simulation.hpp"
 
 namespace boresight::sim {
 

@@ -1,111 +1,159 @@
 #include "src/sim/servo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace boresight::sim {
 
-double DriveStage::applied(int k, double t) const {
-    if (lag[k] <= 0) return input[k];
-    return input[k] + (torqueAtSwitch[k] - input[k]) * std::exp(-(t - switchTime[k]) / lag[k]);
+void RunSetup::setDelays(const std::array<double, 2>& delays) {
+    const double T = samplePeriod;
+    for (int k = 0; k < 2; ++k) {
+        delaySamples[k] = static_cast<int>(std::floor(delays[k] / T + 1e-12));
+        delayFraction[k] = delays[k] / T - delaySamples[k];
+        if (delayFraction[k] < 1e-12) delayFraction[k] = 0;
+        if (delayFraction[k] > 1 - 1e-12) {
+            delayFraction[k] = 0;
+            ++delaySamples[k];
+        }
+    }
 }
 
-void DriveStage::setInput(int k, double t, double value) {
+double RunState::applied(int k, double t) const {
+    const double lag = setup->lag[k];
+    if (lag <= 0) return input[k];
+    return input[k] + (torqueAtSwitch[k] - input[k]) * std::exp(-(t - switchTime[k]) / lag);
+}
+
+void RunState::setInput(int k, double t, double value) {
     torqueAtSwitch[k] = applied(k, t);
     switchTime[k] = t;
     input[k] = value;
 }
 
+double RunState::command(int k, long j) const {
+    // The delay line holds the commands of samples sample - cap .. sample - 1
+    // (cap = d + 2); older ones read as the oldest kept.
+    const long cap = setup->delaySamples[k] + 2;
+    j = std::max(j, sample - cap);
+    return history[k][static_cast<std::size_t>(((j % cap) + cap) % cap)];
+}
+
+void RunStateSlot::allocate(SimTK::State& s) const {
+    index_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<RunState>());
+}
+
+const RunState& RunStateSlot::get(const SimTK::State& s) const {
+    return SimTK::Value<RunState>::downcast(subsystem_.getDiscreteVariable(s, index_)).get();
+}
+
+RunState& RunStateSlot::upd(SimTK::State& s) const {
+    return SimTK::Value<RunState>::updDowncast(subsystem_.updDiscreteVariable(s, index_)).upd();
+}
+
 void DriveForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                            SimTK::Vector& mobilityForces) const {
+    const RunState& rs = slot_.get(s);
+    if (!rs.setup) return;
     const double t = s.getTime();
     for (int k = 0; k < 2; ++k)
-        if (stage_->drives[k]) sys_.addDriveTorque(s, *stage_->drives[k], stage_->applied(k, t), mobilityForces);
+        if (drives_[k]) sys_.addDriveTorque(s, *drives_[k], rs.applied(k, t), mobilityForces);
 }
 
-ServoEventHandler::ServoEventHandler(const model::BuiltSystem& sys, std::shared_ptr<DriveStage> stage,
-                                     std::array<control::AxisController, 2> controllers, std::array<double, 2> delays,
-                                     double T, CommandSource commands, SampleObserver observer)
-    : sys_(sys), stage_(std::move(stage)), controllers_(std::move(controllers)), T_(T),
-      commands_(std::move(commands)), observer_(std::move(observer)) {
-    for (int k = 0; k < 2; ++k) {
-        // Same rounding as linear::discretizeZoh.
-        d_[k] = static_cast<int>(std::floor(delays[k] / T + 1e-12));
-        f_[k] = delays[k] / T - d_[k];
-        if (f_[k] < 1e-12) f_[k] = 0;
-        if (f_[k] > 1 - 1e-12) {
-            f_[k] = 0;
-            ++d_[k];
-        }
+void ExternalTorques::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    const RunState& rs = slot_.get(s);
+    if (!rs.setup) return;
+    for (const TorqueStep& st : rs.setup->torqueSteps) {
+        if (s.getTime() < st.time) continue;
+        const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(st.body);
+        mb.applyBodyTorque(s, mb.getBodyRotation(s) * (st.torque * st.axis_B), bodyForces);
     }
 }
 
-std::array<bool, 2> ServoEventHandler::preload(const std::array<double, 2>& hold, double t0) {
+SimTK::Real TimeMarkers::getNextEventTime(const SimTK::State& s, bool includeCurrentTime) const {
+    const RunState& rs = slot_.get(s);
+    if (!rs.setup) return SimTK::Infinity;
+    for (double t : rs.setup->markers)
+        if (t > s.getTime() || (includeCurrentTime && t == s.getTime())) return t;
+    return SimTK::Infinity;
+}
+
+std::array<bool, 2> ServoEventHandler::start(SimTK::State& s, const RunSetup& setup,
+                                             const std::array<double, 2>& hold, double t0) const {
+    RunState& rs = slot_.upd(s);
+    rs = RunState();
+    rs.setup = &setup;
     std::array<bool, 2> ok{{true, true}};
     for (int k = 0; k < 2; ++k) {
-        ok[k] = controllers_[k].preloadTorque(hold[k]);
-        history_[k].assign(d_[k] + 2, hold[k]);  // commands of samples -d-2 .. -1
-        stage_->input[k] = hold[k];
-        stage_->torqueAtSwitch[k] = hold[k];
-        stage_->switchTime[k] = t0;
+        ok[k] = setup.controllers[k].preloadTorque(hold[k], rs.controller[k].data());
+        rs.history[k].fill(hold[k]);  // commands of samples -d-2 .. -1
+        rs.input[k] = hold[k];
+        rs.torqueAtSwitch[k] = hold[k];
+        rs.switchTime[k] = t0;
     }
-    sample_ = static_cast<long>(std::ceil(t0 / T_ - 1e-9));
-    switched_ = {sample_ - 1, sample_ - 1};
+    rs.sample = static_cast<long>(std::ceil(t0 / setup.samplePeriod - 1e-9));
+    rs.switched = {rs.sample - 1, rs.sample - 1};
     return ok;
 }
 
-SimTK::Real ServoEventHandler::getNextEventTime(const SimTK::State&, bool) const {
+SimTK::Real ServoEventHandler::getNextEventTime(const SimTK::State& s, bool) const {
+    const RunState& rs = slot_.get(s);
+    if (!rs.setup) return SimTK::Infinity;
     // Everything due up to now has been handled, so the earliest pending
     // sample or delayed-command switch is the next event.
-    double next = sampleTime(sample_);
+    const RunSetup& su = *rs.setup;
+    const double T = su.samplePeriod;
+    double next = rs.sample * T;
     for (int k = 0; k < 2; ++k) {
-        if (f_[k] <= 0) continue;
-        const long j = switched_[k] + 1;
-        if (j < sample_) next = std::min(next, sampleTime(j) + f_[k] * T_);
+        if (su.delayFraction[k] <= 0) continue;
+        const long j = rs.switched[k] + 1;
+        if (j < rs.sample) next = std::min(next, j * T + su.delayFraction[k] * T);
     }
     return next;
 }
 
 void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTerminate) const {
-    const double t = s.getTime();
-    const double eps = 1e-9 * T_;
     sys_.system.realize(s, SimTK::Stage::Velocity);
+    RunState& rs = slot_.upd(s);
+    const RunSetup& su = *rs.setup;
+    const double t = s.getTime();
+    const double T = su.samplePeriod;
+    const double eps = 1e-9 * T;
     // Delayed commands whose fraction of a sample has elapsed.
-    auto commandOf = [&](int k, long j) {
-        // history_ holds the commands of samples sample_-size .. sample_-1
-        const long base = sample_ - static_cast<long>(history_[k].size());
-        return j < base ? history_[k].front() : history_[k][j - base];
-    };
     for (int k = 0; k < 2; ++k) {
-        while (f_[k] > 0 && switched_[k] + 1 < sample_ && sampleTime(switched_[k] + 1) + f_[k] * T_ <= t + eps) {
-            const long j = ++switched_[k];
-            stage_->setInput(k, t, commandOf(k, j - d_[k]));
+        const double f = su.delayFraction[k];
+        while (f > 0 && rs.switched[k] + 1 < rs.sample && (rs.switched[k] + 1) * T + f * T <= t + eps) {
+            const long j = ++rs.switched[k];
+            rs.setInput(k, t, rs.command(k, j - su.delaySamples[k]));
         }
     }
-    while (sampleTime(sample_) <= t + eps) {
-        const long kSample = sample_;
-        const AxisCommands cmd = commands_(sampleTime(kSample));
+    while (rs.sample * T <= t + eps) {
+        const long kSample = rs.sample;
+        const AxisCommands cmd = su.commands(kSample * T);
         std::array<double, 2> tau{{0, 0}};
         for (int k = 0; k < 2; ++k) {
-            const model::DriveInfo& d = *stage_->drives[k];
+            const model::DriveInfo& d = *drives_[k];
             control::AxisInputs in;
             in.command = cmd.position[k];
             in.commandRate = cmd.rate[k];
             in.commandAcc = cmd.acc[k];
             in.encoder = sys_.encoderAngle(s, d);
             in.motorRate = sys_.motorRate(s, d);
-            tau[k] = controllers_[k].step(in);
-            history_[k].push_back(tau[k]);
-            while (static_cast<int>(history_[k].size()) > d_[k] + 2) history_[k].pop_front();
+            bool sat = false;
+            tau[k] = su.controllers[k].step(in, rs.controller[k].data(), &sat);
+            rs.saturated[k] = sat;
+            const long cap = su.delaySamples[k] + 2;
+            rs.history[k][static_cast<std::size_t>(((kSample % cap) + cap) % cap)] = tau[k];
         }
-        ++sample_;
+        ++rs.sample;
         for (int k = 0; k < 2; ++k) {
-            if (f_[k] == 0) {
-                switched_[k] = kSample;
-                stage_->setInput(k, t, commandOf(k, kSample - d_[k]));
+            if (su.delayFraction[k] == 0) {
+                rs.switched[k] = kSample;
+                rs.setInput(k, t, rs.command(k, kSample - su.delaySamples[k]));
             }
         }
-        if (observer_ && !observer_(s, kSample, cmd, tau)) shouldTerminate = true;
+        if (su.observer && !su.observer(s, kSample, cmd, tau)) shouldTerminate = true;
     }
 }
 

@@ -7,48 +7,32 @@
 //     tau = (d + f) T: the drive input is u_{k-d} from t_k + f T on;
 //   - the drive torque follows its input through a first-order lag, solved
 //     exactly between input changes (piecewise-constant input).
+//
+// Model and run data are apart (as MuJoCo's mjModel/mjData): the force
+// elements and handlers below belong to a built telescope system and are
+// immutable after it is built; everything that belongs to one run lives in the
+// Simbody State, in one discrete variable holding a RunState: a pointer to the
+// run's immutable RunSetup (controller gains, delays, commands, wind, the
+// recorder) and the run's evolving servo state (controller states, delay line,
+// drive stage, sample counters) in fixed-size storage. Copying a State copies
+// the whole servo state, so a saved State resumes the run exactly.
 #include <Simbody.h>
 
 #include <array>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "controllers/axis_controller.hpp"
 #include "src/model/builder.hpp"
+#include "wind/aero.hpp"
 
 namespace boresight::sim {
 
-/// Drive-stage state shared by the event handler (writes at events) and the
-/// force element (reads between events). One entry per axis (0 az, 1 el).
-struct DriveStage {
-    std::array<double, 2> lag{{0, 0}};          // time constants, s (0 = none)
-    std::array<double, 2> input{{0, 0}};        // current (delayed) command, N m
-    std::array<double, 2> torqueAtSwitch{{0, 0}};  // applied torque when the input last changed
-    std::array<double, 2> switchTime{{0, 0}};
-    std::array<const model::DriveInfo*, 2> drives{{nullptr, nullptr}};
-
-    /// Applied drive torque of axis k at time t (exact lag response).
-    double applied(int k, double t) const;
-    /// Change the input of axis k at time t, keeping the torque continuous.
-    void setInput(int k, double t, double value);
-};
-
-/// Force element applying the drive torques to the rotors (reaction on the
-/// joint's parent link).
-class DriveForce : public SimTK::Force::Custom::Implementation {
-public:
-    DriveForce(const model::BuiltSystem& sys, std::shared_ptr<const DriveStage> stage) : sys_(sys), stage_(stage) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector& mobilityForces) const override;
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-    bool dependsOnlyOnPositions() const override { return false; }
-
-private:
-    const model::BuiltSystem& sys_;
-    std::shared_ptr<const DriveStage> stage_;
-};
+/// Storage bounds of the servo state (checked by prepareCase with a message
+/// naming the controller file).
+inline constexpr int kMaxControllerStates = 2 + 2 * 8;  // 8 filter sections per axis
+inline constexpr int kMaxDelaySamples = 254;            // transport delay <= 254 control periods
 
 /// Commanded trajectory of both axes at time t: position, rate, acceleration.
 struct AxisCommands {
@@ -61,41 +45,132 @@ using CommandSource = std::function<AxisCommands(double t)>;
 using SampleObserver = std::function<bool(const SimTK::State&, long sample, const AxisCommands&,
                                           const std::array<double, 2>& torqueCommand)>;
 
+/// A torque step on a link (test excitation): from `time` on, `torque` N m
+/// about the unit `axis_B` of the link's frame.
+struct TorqueStep {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 axis_B;
+    double torque = 0, time = 0;
+};
+
+/// What one run adds to a built system and does not change during the run.
+/// Owned by the run; States of the run point to it.
+struct RunSetup {
+    double samplePeriod = 0;                      // T, s
+    std::vector<control::AxisController> controllers;    // az, el: gains and filters (states live in RunState)
+    std::array<int, 2> delaySamples{{0, 0}};      // d
+    std::array<double, 2> delayFraction{{0, 0}};  // f, 0 <= f < 1
+    std::array<double, 2> lag{{0, 0}};            // drive time constants, s (0 = none)
+    CommandSource commands;
+    SampleObserver observer;                      // may be empty
+    std::vector<TorqueStep> torqueSteps;
+    std::vector<double> markers;                  // sorted times the integrator must stop at
+    wind::AeroInput aero;                         // aero.wind null: no wind
+
+    /// Split a transport delay into d + f control periods (same rounding as
+    /// linear::discretizeZoh).
+    void setDelays(const std::array<double, 2>& delaysS);
+};
+
+/// The evolving servo state of a run, and its setup. Trivially copyable, so
+/// copying a State copies it without further allocation.
+struct RunState {
+    const RunSetup* setup = nullptr;              // null: no run (equilibrium, linearisation): no drive torque
+    long sample = 0;                              // index of the next sample
+    std::array<long, 2> switched{{-1, -1}};       // last sample whose delayed command was applied
+    std::array<std::array<double, kMaxControllerStates>, 2> controller{};  // AxisController states
+    std::array<std::array<double, kMaxDelaySamples + 2>, 2> history{};      // torque commands, ring by sample index
+    // Drive stage per axis: current (delayed) input, applied torque when the
+    // input last changed, and when.
+    std::array<double, 2> input{{0, 0}}, torqueAtSwitch{{0, 0}}, switchTime{{0, 0}};
+    std::array<bool, 2> saturated{{false, false}};
+
+    /// Applied drive torque of axis k at time t (exact lag response).
+    double applied(int k, double t) const;
+    /// Change the input of axis k at time t, keeping the torque continuous.
+    void setInput(int k, double t, double value);
+    /// Torque command of sample j of axis k from the delay line.
+    double command(int k, long j) const;
+};
+
+/// Where the RunState of a system's States is (allocated at realizeTopology).
+class RunStateSlot {
+public:
+    explicit RunStateSlot(const SimTK::Subsystem& subsystem) : subsystem_(subsystem) {}
+    void allocate(SimTK::State& s) const;
+    const RunState& get(const SimTK::State& s) const;
+    RunState& upd(SimTK::State& s) const;  // invalidates Stage::Dynamics
+
+private:
+    const SimTK::Subsystem& subsystem_;
+    mutable SimTK::DiscreteVariableIndex index_;  // set once, at realizeTopology
+};
+
+/// Force element applying the drive torques to the rotors (reaction on the
+/// joint's parent link). Allocates the RunState variable.
+class DriveForce : public SimTK::Force::Custom::Implementation {
+public:
+    DriveForce(const model::BuiltSystem& sys, const RunStateSlot& slot)
+        : sys_(sys), slot_(slot), drives_{{sys.drive("az"), sys.drive("el")}} {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return false; }
+    void realizeTopology(SimTK::State& s) const override { slot_.allocate(s); }
+
+private:
+    const model::BuiltSystem& sys_;
+    const RunStateSlot& slot_;
+    std::array<const model::DriveInfo*, 2> drives_{{nullptr, nullptr}};
+};
+
+/// Torque steps of the run on links.
+class ExternalTorques : public SimTK::Force::Custom::Implementation {
+public:
+    ExternalTorques(const SimTK::SimbodyMatterSubsystem& m, const RunStateSlot& slot) : matter_(m), slot_(slot) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
+                   SimTK::Vector&) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return true; }
+
+private:
+    const SimTK::SimbodyMatterSubsystem& matter_;
+    const RunStateSlot& slot_;
+};
+
+/// Makes the integrator stop at the run's marker times (discontinuities of
+/// excitations).
+class TimeMarkers : public SimTK::ScheduledEventHandler {
+public:
+    explicit TimeMarkers(const RunStateSlot& slot) : slot_(slot) {}
+    SimTK::Real getNextEventTime(const SimTK::State& s, bool includeCurrentTime) const override;
+    void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
+
+private:
+    const RunStateSlot& slot_;
+};
+
 /// The controllers of both axes as a scheduled event handler.
 class ServoEventHandler : public SimTK::ScheduledEventHandler {
 public:
-    ServoEventHandler(const model::BuiltSystem& sys, std::shared_ptr<DriveStage> stage,
-                      std::array<control::AxisController, 2> controllers, std::array<double, 2> delays,
-                      double samplePeriod, CommandSource commands, SampleObserver observer);
+    /// InputError if the model lacks an az or el drive.
+    ServoEventHandler(const model::BuiltSystem& sys, const RunStateSlot& slot)
+        : sys_(sys), slot_(slot), drives_{{&sys.requireDrive("az"), &sys.requireDrive("el")}} {}
 
-    /// Start from a static equilibrium: every buffered and applied torque and
-    /// the controller integrators at the holding torques. Returns per axis
-    /// whether the controller could be preloaded (AxisController::preloadTorque).
-    std::array<bool, 2> preload(const std::array<double, 2>& holdingTorque, double t0);
+    /// Start a run from a static equilibrium in `s`: bind `setup`, and set
+    /// every buffered and applied torque and the controller integrators at
+    /// the holding torques, the next sample at t0. Returns per axis whether
+    /// the controller could be preloaded (AxisController::preloadTorque).
+    std::array<bool, 2> start(SimTK::State& s, const RunSetup& setup, const std::array<double, 2>& holdingTorque,
+                              double t0) const;
 
     SimTK::Real getNextEventTime(const SimTK::State& s, bool includeCurrentTime) const override;
     void handleEvent(SimTK::State& s, SimTK::Real accuracy, bool& shouldTerminate) const override;
 
-    long samples() const { return sample_; }
-    /// Replace the controllers (before the run starts: e.g. once the axis
-    /// inertias for the feedforward are known).
-    void setControllers(std::array<control::AxisController, 2> c) { controllers_ = std::move(c); }
-    const control::AxisController& controller(int k) const { return controllers_[k]; }
-
 private:
-    double sampleTime(long k) const { return k * T_; }
     const model::BuiltSystem& sys_;
-    std::shared_ptr<DriveStage> stage_;
-    mutable std::array<control::AxisController, 2> controllers_;
-    std::array<int, 2> d_{{0, 0}};
-    std::array<double, 2> f_{{0, 0}};
-    double T_;
-    CommandSource commands_;
-    SampleObserver observer_;
-    // history_[k]: torque commands, newest at the back, enough for the delay.
-    mutable std::array<std::deque<double>, 2> history_;
-    mutable long sample_ = 0;          // index of the next sample
-    mutable std::array<long, 2> switched_{{-1, -1}};  // last sample whose delayed command was applied
+    const RunStateSlot& slot_;
+    std::array<const model::DriveInfo*, 2> drives_;
 };
 
 }  // namespace boresight::sim

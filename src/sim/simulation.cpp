@@ -18,51 +18,13 @@ const std::vector<double>& Recording::channel(const std::string& name) const {
     throw std::invalid_argument("recording has no channel '" + name + "'");
 }
 
+const char* runStatusName(RunStatus s) { return s == RunStatus::Ok ? "ok" : "diverged"; }
+
 namespace {
 
 // Divergence thresholds: far outside anything a working servo produces.
 constexpr double kRunawayAxisError = 0.1;   // rad (5.7 deg) between command and encoder
 constexpr double kRunawayPointing = 0.05;   // rad (2.9 deg) line of sight off the command
-
-/// Torque steps on links (test excitations).
-class ExternalTorques : public SimTK::Force::Custom::Implementation {
-public:
-    struct Step {
-        SimTK::MobilizedBodyIndex body;
-        SimTK::Vec3 axis_B;
-        double torque, time;
-    };
-    ExternalTorques(const SimTK::SimbodyMatterSubsystem& m, std::vector<Step> steps) : matter_(m), steps_(steps) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override {
-        for (const Step& st : steps_) {
-            if (s.getTime() < st.time) continue;
-            const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(st.body);
-            mb.applyBodyTorque(s, mb.getBodyRotation(s) * (st.torque * st.axis_B), bodyForces);
-        }
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-    bool dependsOnlyOnPositions() const override { return true; }
-
-private:
-    const SimTK::SimbodyMatterSubsystem& matter_;
-    std::vector<Step> steps_;
-};
-
-/// Makes the integrator stop at given times (discontinuities of excitations).
-class TimeMarkers : public SimTK::ScheduledEventHandler {
-public:
-    explicit TimeMarkers(std::vector<double> times) : times_(std::move(times)) { std::sort(times_.begin(), times_.end()); }
-    SimTK::Real getNextEventTime(const SimTK::State& s, bool includeCurrentTime) const override {
-        for (double t : times_)
-            if (t > s.getTime() || (includeCurrentTime && t == s.getTime())) return t;
-        return SimTK::Infinity;
-    }
-    void handleEvent(SimTK::State&, SimTK::Real, bool&) const override {}
-
-private:
-    std::vector<double> times_;
-};
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const IntegratorSettings& in, const SimTK::MultibodySystem& sys,
                                                   double samplePeriod, std::string& description) {
@@ -85,6 +47,8 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const IntegratorSettings& in, 
     return integ;
 }
 
+/// "" or which body has a non-finite position or velocity. Allocates only
+/// when it finds one.
 std::string describeNonFinite(const model::BuiltSystem& sys, const SimTK::State& s) {
     for (const auto& b : sys.bodies) {
         const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
@@ -113,128 +77,112 @@ std::string fastestBody(const model::BuiltSystem& sys, const SimTK::State& s) {
     return ss.str();
 }
 
+const std::vector<std::string> kChannelNames = {
+    "t",         "az_cmd",        "el_cmd",        "az_enc",    "el_enc", "az_motor_rate",
+    "el_motor_rate", "az_torque_cmd", "el_torque_cmd", "az_torque", "el_torque", "pe_xel",
+    "pe_el",     "ctrl_xel",      "ctrl_el",       "res_xel",   "res_el"};
+const std::vector<std::string> kChannelUnits = {"s",   "rad", "rad", "rad", "rad", "rad/s", "rad/s", "N m", "N m",
+                                                "N m", "N m", "rad", "rad", "rad", "rad",   "rad",   "rad"};
+constexpr std::size_t kChannels = 17;
+
 }  // namespace
 
-CommandSource caseCommands(const CaseSpec& c) {
-    const double az0 = c.azimuth, el0 = c.elevation;
-    std::vector<Excitation> ex;
-    for (const auto& e : c.excitations)
-        if (e.kind != Excitation::Kind::TorqueStep) ex.push_back(e);
-    return [az0, el0, ex](double t) {
-        AxisCommands a;
-        a.position = {az0, el0};
-        for (const auto& e : ex) {
-            const int k = e.axis == "az" ? 0 : 1;
-            if (t < e.timeS) continue;
-            if (e.kind == Excitation::Kind::CommandStep) {
-                a.position[k] += e.amplitude;
-            } else {
-                const double w = 2 * M_PI * e.frequencyHz, ph = w * (t - e.timeS);
-                a.position[k] += e.amplitude * std::sin(ph);
-                a.rate[k] += e.amplitude * w * std::cos(ph);
-                a.acc[k] -= e.amplitude * w * w * std::sin(ph);
-            }
-        }
-        return a;
-    };
-}
-
-RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const control::ControlConfig& control,
-                   const SimulationInputs& inputs, const ProgressCallback& progress) {
-    const auto wall0 = std::chrono::steady_clock::now();
+struct Run::Impl {
+    const PreparedCase& p;
+    const TelescopeSystem& tel;
+    const model::BuiltSystem& sys;
+    RunSetup setup;
     RunResult result;
-    const double T = control.samplePeriod();
-    const double fs = control.sampleRateHz;
-    const double outRate = c.output.rateHz > 0 ? c.output.rateHz : fs;
-    const double ratio = fs / outRate;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
-        throw InputError(c.file, "output.rate_hz",
-                         "the output rate must divide the control sample rate " + std::to_string(fs) + " Hz");
-    const long outEvery = std::lround(ratio);
-    if (c.durationS - c.settlingS < 2 * T - 1e-12)
-        throw InputError(c.file, "settling_s",
-                         "the statistics window (duration_s - settling_s = " + std::to_string(c.durationS - c.settlingS) +
-                             " s) must hold at least two control periods (" + std::to_string(2 * T) + " s)");
-    const long frameEvery = c.output.framesHz > 0 ? std::max(1L, std::lround(fs / c.output.framesHz)) : 0;
-
-    // --- System: structure + drive stage + excitations ---------------------
-    auto stage = std::make_shared<DriveStage>();
-    stage->lag = {control.az.lagS, control.el.lagS};
-    std::vector<ExternalTorques::Step> torqueSteps;
-    std::vector<double> markers;
-    for (const auto& e : c.excitations) {
-        if (e.kind == Excitation::Kind::TorqueStep) {
-            if (!spec.findLink(e.link))
-                throw InputError(c.file, "excitation", "torque_step on unknown link '" + e.link + "'");
-            markers.push_back(e.timeS);
-        }
-    }
-    model::BuildOptions bo;
-    bo.extensions.push_back([&](model::BuiltSystem& bs) {
-        SimTK::Force::Custom(bs.forces, new DriveForce(bs, stage));
-        for (const auto& e : c.excitations)
-            if (e.kind == Excitation::Kind::TorqueStep)
-                torqueSteps.push_back({bs.linkBodies.at(e.link), SimTK::Vec3(e.axisVector[0], e.axisVector[1], e.axisVector[2]),
-                                       e.amplitude, e.timeS});
-        if (!torqueSteps.empty()) SimTK::Force::Custom(bs.forces, new ExternalTorques(bs.matter, torqueSteps));
-        if (!markers.empty()) bs.system.addEventHandler(new TimeMarkers(markers));
-    });
-    for (const auto& f : inputs.forces) bo.extensions.push_back(f);
-    // The servo handler needs the built system; add it through an extension
-    // that captures pointers filled below.
-    ServoEventHandler* handlerPtr = nullptr;
-    std::function<void(model::BuiltSystem&)> addServo;
-    const CommandSource commands = inputs.trajectory ? inputs.trajectory : caseCommands(c);
-
-    Recording& rec = result.recording;
-    rec.names = {"t", "az_cmd", "el_cmd", "az_enc", "el_enc", "az_motor_rate", "el_motor_rate", "az_torque_cmd",
-                 "el_torque_cmd", "az_torque", "el_torque", "pe_xel", "pe_el", "ctrl_xel", "ctrl_el", "res_xel",
-                 "res_el"};
-    rec.units = {"s", "rad", "rad", "rad", "rad", "rad/s", "rad/s", "N m", "N m", "N m", "N m", "rad", "rad", "rad",
-                 "rad", "rad", "rad"};
-    rec.channels.assign(rec.names.size(), {});
     // The pointing statistics use every control sample, whatever the output
     // rate: t and the six pointing channels at the full rate.
     std::vector<double> statT;
     std::array<std::vector<double>, 6> statX;
-    {
-        const std::size_t n = static_cast<std::size_t>(std::max(0.0, c.durationS - c.settlingS) * fs) + 2;
+    std::string divergence;
+    std::unique_ptr<SimTK::Integrator> integ;
+    std::unique_ptr<SimTK::TimeStepper> ts;
+    std::chrono::steady_clock::time_point wall0;
+    double wallBefore = 0;   // wall time of the part of the run before a resume
+    long stepsBefore = 0, rejectedBefore = 0;
+    bool finished = false;
+    bool freshIntegrator = false;  // just initialised: the next chunk needs no restart
+
+    explicit Impl(const PreparedCase& pc) : p(pc), tel(*pc.telescope), sys(tel.built()) {
+        wall0 = std::chrono::steady_clock::now();
+        makeSetup();
+    }
+
+    /// The run's immutable data; controllers with placeholder inertias (the
+    /// axis inertias for the feedforward need the equilibrium).
+    void makeSetup() {
+        const control::ControlConfig& control = *p.control;
+        setup.samplePeriod = control.samplePeriod();
+        setup.lag = {control.az.lagS, control.el.lagS};
+        setup.setDelays({control.az.delayS, control.el.delayS});
+        setup.controllers = {linear::makeController(sys, control, "az", 0.0),
+                             linear::makeController(sys, control, "el", 0.0)};
+        setup.commands = p.commands;
+        for (const auto& e : p.spec.excitations) {
+            if (e.kind != Excitation::Kind::TorqueStep) continue;
+            setup.torqueSteps.push_back({sys.linkBodies.at(e.link),
+                                         SimTK::Vec3(e.axisVector[0], e.axisVector[1], e.axisVector[2]), e.amplitude,
+                                         e.timeS});
+            setup.markers.push_back(e.timeS);
+        }
+        std::sort(setup.markers.begin(), setup.markers.end());
+        if (p.wind) {
+            setup.aero.wind = p.wind->field.get();
+            setup.aero.settings = p.wind->aero;
+            result.windDescription = p.wind->description;
+            result.windRmsSpeedMs = p.wind->rmsSpeedMs;
+        }
+        setup.observer = [this](const SimTK::State& s, long k, const AxisCommands& cmd,
+                                const std::array<double, 2>& tau) { return observe(s, k, cmd, tau); };
+    }
+
+    void reserve() {
+        const PreparedCase& pc = p;
+        const double fs = 1.0 / setup.samplePeriod;
+        Recording& rec = result.recording;
+        rec.names = kChannelNames;
+        rec.units = kChannelUnits;
+        rec.channels.assign(kChannels, {});
+        const std::size_t n = static_cast<std::size_t>(std::max(0.0, pc.spec.durationS - pc.spec.settlingS) * fs) + 2;
         statT.reserve(n);
         for (auto& v : statX) v.reserve(n);
+        const std::size_t expected = static_cast<std::size_t>(pc.spec.durationS * fs / pc.outputEvery) + 2;
+        for (auto& ch : rec.channels) ch.reserve(expected);
+        rec.frameNq = sys.defaultState().getNQ();
+        if (pc.frameEvery > 0) {
+            const std::size_t frames = static_cast<std::size_t>(pc.spec.durationS * fs / pc.frameEvery) + 2;
+            rec.frameTime.reserve(frames);
+            rec.frameQ.reserve(frames * static_cast<std::size_t>(rec.frameNq));
+        }
     }
-    const std::size_t expected = static_cast<std::size_t>(c.durationS * outRate) + 2;
-    for (auto& ch : rec.channels) ch.reserve(expected);
 
-    std::unique_ptr<model::BuiltSystem> sysPtr;
-    std::unique_ptr<pointing::Optics> optics;
-    std::string divergence;
-    bo.extensions.push_back([&](model::BuiltSystem& bs) { addServo(bs); });
-    addServo = [&](model::BuiltSystem& bs) {
-        stage->drives = {&bs.requireDrive("az"), &bs.requireDrive("el")};
-        // Controllers need the axis inertia (feedforward) at the equilibrium,
-        // which needs a realized system: made with placeholder inertias here
-        // and replaced before the run.
-        std::array<control::AxisController, 2> ctl = {
-            linear::makeController(bs, control, "az", 0.0), linear::makeController(bs, control, "el", 0.0)};
-        auto observer = [&](const SimTK::State& s, long k, const AxisCommands& cmd,
-                            const std::array<double, 2>& tau) -> bool {
-            const model::BuiltSystem& sys = *sysPtr;
-            const bool record = k % outEvery == 0;
-            const bool frame = frameEvery > 0 && k % frameEvery == 0;
-            const double t = s.getTime();
-            const double azEnc = sys.encoderAngle(s, *stage->drives[0]), elEnc = sys.encoderAngle(s, *stage->drives[1]);
-            std::string why = describeNonFinite(sys, s);
-            pointing::SkyOffset pe;
-            if (why.empty()) {
-                try {
-                    const pointing::ChiefRay ray = pointing::traceChiefRay(sys, *optics, s);
-                    pe = pointing::pointingError(ray.direction, cmd.position[0], cmd.position[1]);
-                } catch (const RunError& e) {
-                    why = e.what();
-                }
+    /// Per-sample recording; allocates nothing unless the run diverges.
+    bool observe(const SimTK::State& s, long k, const AxisCommands& cmd, const std::array<double, 2>& tau) {
+        const RunState& rs = tel.runState().get(s);
+        const model::DriveInfo& dAz = sys.requireDrive("az");
+        const model::DriveInfo& dEl = sys.requireDrive("el");
+        const bool record = k % p.outputEvery == 0;
+        const bool frame = p.frameEvery > 0 && k % p.frameEvery == 0;
+        const double T = setup.samplePeriod;
+        const double t = s.getTime();
+        const double azEnc = sys.encoderAngle(s, dAz), elEnc = sys.encoderAngle(s, dEl);
+        std::string why = describeNonFinite(sys, s);
+        pointing::SkyOffset pe;
+        if (why.empty()) {
+            try {
+                const pointing::ChiefRay ray = pointing::traceChiefRay(sys, tel.optics(), s);
+                pe = pointing::pointingError(ray.direction, cmd.position[0], cmd.position[1]);
+            } catch (const RunError& e) {
+                why = e.what();
             }
-            if (why.empty()) {
-                const double eAz = azEnc - cmd.position[0], eEl = elEnc - cmd.position[1];
+        }
+        if (why.empty()) {
+            const double eAz = azEnc - cmd.position[0], eEl = elEnc - cmd.position[1];
+            if (std::abs(eAz) > kRunawayAxisError || std::abs(eEl) > kRunawayAxisError ||
+                std::hypot(pe.xel, pe.el) > kRunawayPointing) {
                 std::ostringstream ss;
                 if (std::abs(eAz) > kRunawayAxisError)
                     ss << "azimuth runaway: encoder " << units::radToDeg(eAz) << " deg from the command ("
@@ -242,142 +190,263 @@ RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const contro
                 else if (std::abs(eEl) > kRunawayAxisError)
                     ss << "elevation runaway: encoder " << units::radToDeg(eEl) << " deg from the command ("
                        << fastestBody(sys, s) << ")";
-                else if (std::hypot(pe.xel, pe.el) > kRunawayPointing)
+                else
                     ss << "line of sight runaway: " << units::radToDeg(std::hypot(pe.xel, pe.el))
                        << " deg off the command (" << fastestBody(sys, s) << ")";
                 why = ss.str();
             }
-            const double ctrlXel = (azEnc - cmd.position[0]) * std::cos(cmd.position[1]);
-            const double ctrlEl = elEnc - cmd.position[1];
-            if (why.empty() && t >= c.settlingS - 1e-9 * T) {
-                statT.push_back(t);
-                const double x[6] = {pe.xel, pe.el, ctrlXel, ctrlEl, pe.xel - ctrlXel, pe.el - ctrlEl};
-                for (int i = 0; i < 6; ++i) statX[i].push_back(x[i]);
-            }
-            if (record || !why.empty()) {
-                const double vals[] = {t,
-                                       cmd.position[0],
-                                       cmd.position[1],
-                                       azEnc,
-                                       elEnc,
-                                       sys.motorRate(s, *stage->drives[0]),
-                                       sys.motorRate(s, *stage->drives[1]),
-                                       tau[0],
-                                       tau[1],
-                                       stage->applied(0, t),
-                                       stage->applied(1, t),
-                                       pe.xel,
-                                       pe.el,
-                                       ctrlXel,
-                                       ctrlEl,
-                                       pe.xel - ctrlXel,
-                                       pe.el - ctrlEl};
-                for (std::size_t i = 0; i < rec.channels.size(); ++i) rec.channels[i].push_back(vals[i]);
-            }
-            if (frame) {
-                rec.frameTime.push_back(t);
-                const SimTK::Vector& q = s.getQ();
-                rec.frameQ.emplace_back(&q[0], &q[0] + q.size());
-            }
-            if (!why.empty()) {
-                std::ostringstream ss;
-                ss << "diverged at t = " << t << " s: " << why;
-                divergence = ss.str();
-                return false;
-            }
-            return true;
-        };
-        handlerPtr = new ServoEventHandler(bs, stage, ctl, {control.az.delayS, control.el.delayS}, T, commands,
-                                           observer);
-        bs.system.addEventHandler(handlerPtr);
-    };
-
-    sysPtr = model::buildSystem(spec, bo);
-    model::BuiltSystem& sys = *sysPtr;
-    optics = std::make_unique<pointing::Optics>(pointing::resolveOptics(sys));
-
-    // --- Initial state: static equilibrium at the start pose ----------------
-    const AxisCommands start = commands(0.0);
-    linear::AxisPose pose{start.position[0], start.position[1]};
-    if (inputs.startPose) pose = {(*inputs.startPose)[0], (*inputs.startPose)[1]};
-    linear::Equilibrium eq = linear::findEquilibrium(sys, pose);
-    result.holdingTorque = {eq.holdingTorqueAz, eq.holdingTorqueEl};
-    SimTK::State s = eq.state;
-    s.setTime(0.0);
-    sys.system.realize(s, SimTK::Stage::Velocity);
-    {
-        const pointing::ChiefRay ray = pointing::traceChiefRay(sys, *optics, s);
-        const pointing::SkyOffset pe = pointing::pointingError(ray.direction, pose.azimuth, pose.elevation);
-        result.initialPeXel = pe.xel;
-        result.initialPeEl = pe.el;
-    }
-    // Controllers with the axis inertias at the start pose (feedforward).
-    handlerPtr->setControllers(
-        {linear::makeController(sys, control, "az", linear::axisInertia(sys, s, sys.requireDrive("az"))),
-         linear::makeController(sys, control, "el", linear::axisInertia(sys, s, sys.requireDrive("el")))});
-    const std::array<bool, 2> preloaded = handlerPtr->preload(result.holdingTorque, 0.0);
-    for (int k = 0; k < 2; ++k)
-        if (!preloaded[k])
-            result.warnings.push_back(std::string(k ? "el" : "az") +
-                                      ": neither the velocity nor the position loop integrates (ki = 0), so the "
-                                      "controller cannot start at the holding torque: the run starts with a "
-                                      "transient and the axis holds with a steady position error");
-
-    // --- Integrate ------------------------------------------------------------
-    std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(c.integrator, sys.system, T, result.integratorDescription);
-    SimTK::TimeStepper ts(sys.system, *integ);
-    ts.setReportAllSignificantStates(false);
-    double tEnd = c.durationS;
-    try {
-        ts.initialize(s);
-        const double chunk = std::max(T, std::min(1.0, c.durationS / 50));
-        double t = 0;
-        while (t < tEnd - 1e-12 && divergence.empty()) {
-            const double target = std::min(tEnd, t + chunk);
-            SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(target);
-            t = integ->getTime();
-            if (st == SimTK::Integrator::EndOfSimulation || integ->isSimulationOver()) {
-                if (divergence.empty() && t < tEnd - 1e-9) {
-                    divergence = "integrator stopped at t = " + std::to_string(t) + " s: " +
-                                 SimTK::Integrator::getTerminationReasonString(integ->getTerminationReason());
-                }
-                break;
-            }
-            if (progress) {
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-                progress(t, tEnd, wall);
-            }
         }
+        const double ctrlXel = (azEnc - cmd.position[0]) * std::cos(cmd.position[1]);
+        const double ctrlEl = elEnc - cmd.position[1];
+        if (why.empty() && t >= p.spec.settlingS - 1e-9 * T) {
+            statT.push_back(t);
+            const double x[6] = {pe.xel, pe.el, ctrlXel, ctrlEl, pe.xel - ctrlXel, pe.el - ctrlEl};
+            for (int i = 0; i < 6; ++i) statX[i].push_back(x[i]);
+        }
+        if (record || !why.empty()) {
+            const double vals[kChannels] = {t,
+                                            cmd.position[0],
+                                            cmd.position[1],
+                                            azEnc,
+                                            elEnc,
+                                            sys.motorRate(s, dAz),
+                                            sys.motorRate(s, dEl),
+                                            tau[0],
+                                            tau[1],
+                                            rs.applied(0, t),
+                                            rs.applied(1, t),
+                                            pe.xel,
+                                            pe.el,
+                                            ctrlXel,
+                                            ctrlEl,
+                                            pe.xel - ctrlXel,
+                                            pe.el - ctrlEl};
+            for (std::size_t i = 0; i < kChannels; ++i) result.recording.channels[i].push_back(vals[i]);
+        }
+        if (frame) {
+            Recording& rec = result.recording;
+            rec.frameTime.push_back(t);
+            const SimTK::Vector& q = s.getQ();
+            rec.frameQ.insert(rec.frameQ.end(), &q[0], &q[0] + q.size());
+        }
+        if (!why.empty()) {
+            std::ostringstream ss;
+            ss << "diverged at t = " << t << " s: " << why;
+            divergence = ss.str();
+            return false;
+        }
+        return true;
+    }
+
+    /// Equilibrium, feedforward inertias, preload; returns the start state.
+    SimTK::State start() {
+        // The run's data in the state before the equilibrium: its forces (a
+        // torque step at t = 0, the wind at t = 0) act on the equilibrium as
+        // they act on the run.
+        SimTK::State s0 = sys.defaultState();
+        tel.runState().upd(s0).setup = &setup;
+        const AxisCommands startCmd = setup.commands(0.0);
+        const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
+        linear::EquilibriumOptions eo;
+        eo.initial = &s0;
+        linear::Equilibrium eq = linear::findEquilibrium(sys, pose, eo);
+        result.holdingTorque = {eq.holdingTorqueAz, eq.holdingTorqueEl};
+        SimTK::State s = eq.state;
+        s.setTime(0.0);
+        sys.system.realize(s, SimTK::Stage::Velocity);
+        {
+            const pointing::ChiefRay ray = pointing::traceChiefRay(sys, tel.optics(), s);
+            const pointing::SkyOffset pe = pointing::pointingError(ray.direction, pose.azimuth, pose.elevation);
+            result.initialPeXel = pe.xel;
+            result.initialPeEl = pe.el;
+        }
+        // Controllers with the axis inertias at the start pose (feedforward).
+        const control::ControlConfig& control = *p.control;
+        setup.controllers = {
+            linear::makeController(sys, control, "az", linear::axisInertia(sys, s, sys.requireDrive("az"))),
+            linear::makeController(sys, control, "el", linear::axisInertia(sys, s, sys.requireDrive("el")))};
+        const std::array<bool, 2> preloaded = tel.servo().start(s, setup, result.holdingTorque, 0.0);
+        for (int k = 0; k < 2; ++k)
+            if (!preloaded[k])
+                result.warnings.push_back(std::string(k ? "el" : "az") +
+                                          ": neither the velocity nor the position loop integrates (ki = 0), so the "
+                                          "controller cannot start at the holding torque: the run starts with a "
+                                          "transient and the axis holds with a steady position error");
+        for (const auto& w : p.warnings) result.warnings.push_back(w);
+        return s;
+    }
+
+    void initIntegrator(const SimTK::State& s, double initialStep) {
+        integ = makeIntegrator(p.spec.integrator, sys.system, setup.samplePeriod, result.integratorDescription);
+        if (initialStep > 0) integ->setInitialStepSize(initialStep);
+        ts = std::make_unique<SimTK::TimeStepper>(sys.system, *integ);
+        ts->setReportAllSignificantStates(false);
+        ts->initialize(s);
+        freshIntegrator = true;
+    }
+
+    /// Start the integrator afresh at a chunk boundary, as a resumed run does,
+    /// keeping its step size: a run in one go and a run saved and resumed at
+    /// a chunk boundary then take exactly the same steps.
+    void restartIntegrator() {
+        stepsBefore += integ->getNumStepsTaken();
+        rejectedBefore += integ->getNumErrorTestFailures();
+        const SimTK::State s = integ->getState();
+        integ->setInitialStepSize(integ->getPredictedNextStepSize());
+        ts->initialize(s);
+    }
+
+    double wallNow() const {
+        return wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    }
+
+    void advanceTo(double tEnd, const ProgressCallback& progress) {
+        const double total = p.spec.durationS;
+        try {
+            // Chunk boundaries at exact multiples of the chunk, whatever the
+            // target, so that a run saved at a boundary and resumed steps
+            // exactly as the run in one go.
+            const double chunk = std::max(setup.samplePeriod, std::min(1.0, total / 50));
+            double t = integ->getTime();
+            while (t < tEnd - 1e-12 && divergence.empty()) {
+                // Each chunk starts with an integrator initialised from the
+                // state where the last one ended (as a resumed run starts).
+                if (!freshIntegrator) restartIntegrator();
+                freshIntegrator = false;
+                const double next = (std::floor(t / chunk + 1e-9) + 1) * chunk;
+                const double target = std::min(tEnd, next);
+                SimTK::Integrator::SuccessfulStepStatus st = ts->stepTo(target);
+                t = integ->getTime();
+                if (st == SimTK::Integrator::EndOfSimulation || integ->isSimulationOver()) {
+                    if (divergence.empty() && t < tEnd - 1e-9) {
+                        divergence = "integrator stopped at t = " + std::to_string(t) + " s: " +
+                                     SimTK::Integrator::getTerminationReasonString(integ->getTerminationReason());
+                    }
+                    break;
+                }
+                if (progress) progress(t, total, wallNow());
+            }
+        } catch (const std::exception& e) {
+            std::ostringstream ss;
+            ss << "integrator failure at t = " << integ->getTime() << " s: " << e.what();
+            divergence = ss.str();
+        }
+    }
+
+    RunResult finish() {
+        const double tEnd = p.spec.durationS;
+        const double T = setup.samplePeriod;
         // The sample at t = duration is due exactly at the end, where the
         // time stepper stops without handling it: take it here.
+        // Samples handled: the next sample index of the latest state.
+        result.samples = tel.runState().get(integ->getState()).sample;
         if (divergence.empty() && std::abs(integ->getTime() - tEnd) <= 1e-9 * T) {
-            SimTK::State last = integ->getState();
-            bool terminate = false;
-            handlerPtr->handleEvent(last, c.integrator.accuracy, terminate);
+            try {
+                SimTK::State last = integ->getState();
+                bool terminate = false;
+                tel.servo().handleEvent(last, p.spec.integrator.accuracy, terminate);
+                result.samples = tel.runState().get(last).sample;
+            } catch (const std::exception& e) {
+                std::ostringstream ss;
+                ss << "integrator failure at t = " << integ->getTime() << " s: " << e.what();
+                divergence = ss.str();
+            }
         }
-    } catch (const std::exception& e) {
-        std::ostringstream ss;
-        ss << "integrator failure at t = " << integ->getTime() << " s: " << e.what();
-        divergence = ss.str();
-    }
-    result.simulatedS = integ->getTime();
-    result.integratorSteps = integ->getNumStepsTaken();
-    result.integratorRejected = integ->getNumErrorTestFailures();
-    result.samples = handlerPtr->samples();
-    if (!divergence.empty()) {
-        result.status = "diverged";
-        result.error = divergence;
+        result.simulatedS = integ->getTime();
+        result.integratorSteps = stepsBefore + integ->getNumStepsTaken();
+        result.integratorRejected = rejectedBefore + integ->getNumErrorTestFailures();
+        if (!divergence.empty()) {
+            result.status = RunStatus::Diverged;
+            result.error = divergence;
+        }
+        // --- Statistics over the window after settling ----------------------
+        result.statsStart = p.spec.settlingS;
+        result.statsEnd = statT.empty() ? p.spec.settlingS : statT.back();
+        auto stats = [&](int i) { return computeStats(statT, statX[i], result.statsStart, result.statsEnd); };
+        result.total = {stats(0), stats(1)};
+        result.control = {stats(2), stats(3)};
+        result.residual = {stats(4), stats(5)};
+        result.wallS = wallNow();
+        finished = true;
+        return std::move(result);
     }
 
-    // --- Statistics over the window after settling ------------------------------
-    result.statsStart = c.settlingS;
-    result.statsEnd = statT.empty() ? c.settlingS : statT.back();
-    auto stats = [&](int i) { return computeStats(statT, statX[i], result.statsStart, result.statsEnd); };
-    result.total = {stats(0), stats(1)};
-    result.control = {stats(2), stats(3)};
-    result.residual = {stats(4), stats(5)};
-    result.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return result;
+    std::array<double, 2> inertias() const {
+        return {setup.controllers[0].inertia(), setup.controllers[1].inertia()};
+    }
+};
+
+Run::Run(const PreparedCase& p) : impl_(std::make_unique<Impl>(p)) {
+    impl_->reserve();
+    const SimTK::State s = impl_->start();
+    impl_->initIntegrator(s, 0.0);
+}
+
+Run::Run(const PreparedCase& p, const RunSnapshot& saved) : impl_(std::make_unique<Impl>(p)) {
+    Impl& r = *impl_;
+    r.reserve();
+    // The recording so far, into the reserved storage.
+    const RunResult& part = saved.partial;
+    for (std::size_t i = 0; i < kChannels; ++i)
+        r.result.recording.channels[i].insert(r.result.recording.channels[i].end(),
+                                              part.recording.channels[i].begin(), part.recording.channels[i].end());
+    r.result.recording.frameTime.insert(r.result.recording.frameTime.end(), part.recording.frameTime.begin(),
+                                        part.recording.frameTime.end());
+    r.result.recording.frameQ.insert(r.result.recording.frameQ.end(), part.recording.frameQ.begin(),
+                                     part.recording.frameQ.end());
+    r.statT.insert(r.statT.end(), saved.statT.begin(), saved.statT.end());
+    for (int i = 0; i < 6; ++i) r.statX[i].insert(r.statX[i].end(), saved.statX[i].begin(), saved.statX[i].end());
+    r.result.holdingTorque = part.holdingTorque;
+    r.result.initialPeXel = part.initialPeXel;
+    r.result.initialPeEl = part.initialPeEl;
+    r.result.warnings = part.warnings;
+    r.divergence = part.error;
+    r.wallBefore = saved.wallS;
+    r.stepsBefore = part.integratorSteps;
+    r.rejectedBefore = part.integratorRejected;
+    // The feedforward inertias of the run, and the state bound to this run's setup.
+    const control::ControlConfig& control = *p.control;
+    r.setup.controllers = {linear::makeController(r.sys, control, "az", saved.inertia[0]),
+                           linear::makeController(r.sys, control, "el", saved.inertia[1])};
+    SimTK::State s = saved.state;
+    r.tel.runState().upd(s).setup = &r.setup;
+    r.initIntegrator(s, saved.nextStepSize);
+}
+
+Run::~Run() = default;
+
+void Run::advanceTo(double t, const ProgressCallback& progress) { impl_->advanceTo(t, progress); }
+double Run::time() const { return impl_->integ->getTime(); }
+bool Run::diverged() const { return !impl_->divergence.empty(); }
+
+RunSnapshot Run::snapshot() const {
+    const Impl& r = *impl_;
+    RunSnapshot snap;
+    snap.state = r.integ->getState();
+    snap.partial = r.result;
+    snap.partial.error = r.divergence;
+    snap.partial.integratorSteps = r.stepsBefore + r.integ->getNumStepsTaken();
+    snap.partial.integratorRejected = r.rejectedBefore + r.integ->getNumErrorTestFailures();
+    snap.statT = r.statT;
+    snap.statX = r.statX;
+    snap.nextStepSize = r.integ->getPredictedNextStepSize();
+    snap.inertia = r.inertias();
+    snap.wallS = r.wallNow();
+    return snap;
+}
+
+RunResult Run::finish() { return impl_->finish(); }
+
+RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const control::ControlConfig& control,
+                   const ProgressCallback& progress) {
+    const PreparedCase p = prepareCase(c, std::make_shared<const model::ModelSpec>(spec), control);
+    return simulate(p, progress);
+}
+
+RunResult simulate(const PreparedCase& p, const ProgressCallback& progress) {
+    Run run(p);
+    run.advanceTo(p.spec.durationS, progress);
+    return run.finish();
 }
 
 }  // namespace boresight::sim

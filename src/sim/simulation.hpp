@@ -1,17 +1,21 @@
 #pragma once
-// One time-domain run: static equilibrium at the commanded pose, then the
-// structure integrated with the sampled-data servo in the loop, recording the
-// axis signals and the line-of-sight pointing error.
+// One time-domain run of a prepared case on a built telescope system: static
+// equilibrium at the commanded pose, then the structure integrated with the
+// sampled-data servo in the loop, recording the axis signals and the
+// line-of-sight pointing error.
+//
+// Model vs run data: the TelescopeSystem is shared and immutable; a Run owns
+// everything of one run (its RunSetup, recorder, integrator) and keeps the
+// evolving servo state in the Simbody State. A run can be saved at any
+// multiple of its progress chunk (snapshot()) and resumed from it (the
+// resuming constructor) with bit-identical results.
 #include <array>
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "controllers/control_config.hpp"
-#include "src/model/builder.hpp"
-#include "src/sim/case_spec.hpp"
+#include "src/sim/prepare.hpp"
 #include "src/sim/servo.hpp"
 #include "src/sim/statistics.hpp"
 
@@ -23,17 +27,26 @@ struct Recording {
     std::vector<std::string> names, units;
     std::vector<std::vector<double>> channels;
     std::vector<double> frameTime;               // s
-    std::vector<std::vector<double>> frameQ;     // generalized coordinates per frame
+    int frameNq = 0;                             // generalized coordinates per frame
+    std::vector<double> frameQ;                  // frames x frameNq, row-major
     const std::vector<double>& channel(const std::string& name) const;
     std::size_t samples() const { return channels.empty() ? 0 : channels[0].size(); }
+    std::size_t frames() const { return frameTime.size(); }
 };
 
 struct PointingStats {
     SeriesStats xel, el;
 };
 
+enum class RunStatus {
+    Ok,
+    Diverged   // NaN, runaway state or integrator failure
+};
+/// "ok" / "diverged" (summary.json, campaign database).
+const char* runStatusName(RunStatus s);
+
 struct RunResult {
-    std::string status = "ok";                   // ok | diverged (NaN, runaway state or integrator failure)
+    RunStatus status = RunStatus::Ok;
     std::string error;                           // for diverged: what, when, where
     Recording recording;
     PointingStats total, control, residual;      // rad
@@ -47,29 +60,58 @@ struct RunResult {
     std::vector<std::string> warnings;           // things the user should know about the run
     std::string windDescription;                 // "" without wind
     double windRmsSpeedMs = 0;
-};
-
-/// What the excitation modules add to a run.
-struct SimulationInputs {
-    /// Commanded trajectory; default: the case pose held, plus the case's
-    /// command excitations.
-    CommandSource trajectory;
-    /// Pose at t = 0 (equilibrium); default: the case pose.
-    std::optional<std::array<double, 2>> startPose;
-    /// Extra force elements (wind loads).
-    std::vector<std::function<void(model::BuiltSystem&)>> forces;
+    bool ok() const { return status == RunStatus::Ok; }
 };
 
 /// Progress callback: simulated time so far, total, wall seconds so far.
 using ProgressCallback = std::function<void(double simT, double simTotal, double wallS)>;
 
-/// Run a case. Never throws for a numerical failure: divergence and integrator
-/// failures come back in RunResult::status/error with the partial recording.
-/// Throws InputError for invalid inputs.
-RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const control::ControlConfig& control,
-                   const SimulationInputs& inputs = {}, const ProgressCallback& progress = {});
+/// What a run needs to be continued later: the State (which carries the servo
+/// state), what was recorded so far, and the integrator's step-size history.
+struct RunSnapshot {
+    SimTK::State state;
+    RunResult partial;                           // recording, counters and fields so far
+    std::vector<double> statT;                   // statistics samples so far
+    std::array<std::vector<double>, 6> statX;
+    double nextStepSize = 0;                     // the integrator's predicted next step
+    std::array<double, 2> inertia{{0, 0}};       // feedforward axis inertias of the run, kg m^2
+    double wallS = 0;
+};
 
-/// The default trajectory of a case: pose held plus command excitations.
-CommandSource caseCommands(const CaseSpec& c);
+class Run {
+public:
+    /// Start a run: equilibrium at the start pose, servo preloaded.
+    /// `p` and its telescope must outlive the run.
+    explicit Run(const PreparedCase& p);
+    /// Continue a saved run of the same prepared case.
+    Run(const PreparedCase& p, const RunSnapshot& saved);
+    ~Run();
+    Run(const Run&) = delete;
+    Run& operator=(const Run&) = delete;
+
+    /// Integrate to time t (<= the case duration), in progress chunks; stops
+    /// early if the run diverges. Never throws for a numerical failure.
+    void advanceTo(double t, const ProgressCallback& progress = {});
+    double time() const;
+    bool diverged() const;
+    RunSnapshot snapshot() const;
+    /// Take the last sample (at t = duration), compute the statistics and
+    /// hand over the result. Call once.
+    RunResult finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// prepareCase on a model and controller in memory, then simulate (tests and
+/// studies built in code). InputError for an invalid case.
+RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const control::ControlConfig& control,
+                   const ProgressCallback& progress = {});
+
+/// Run a prepared case from start to end. Never throws for a numerical
+/// failure: divergence and integrator failures come back in
+/// RunResult::status/error with the partial recording.
+RunResult simulate(const PreparedCase& p, const ProgressCallback& progress = {});
 
 }  // namespace boresight::sim

@@ -72,12 +72,16 @@ TEST(ModelCache, ARunWithTheCacheEqualsOneWithout) {
         caseFor(dir, boresight::testing::sourcePath("models/atlast50/atlast50.urdf"),
                 "excitation:\n  - {type: torque_step, link: m2_unit, axis: [0, 0, 1], torque_nm: 2e5, time_s: 0.2}\n");
     sim::ModelCache cache;
-    const sim::CaseRun first = sim::runCase(c, {}, &cache);
-    const sim::CaseRun cached = sim::runCase(c, {}, &cache);
+    sim::PrepareOptions po;
+    po.cache = &cache;
+    const sim::CaseRun first = sim::runCase(c, {}, po);
+    const sim::CaseRun cached = sim::runCase(c, {}, po);
     const sim::CaseRun plain = sim::runCase(c);
     EXPECT_EQ(cache.hits(), 2);  // the model and the controller file of the second run
+    EXPECT_EQ(cache.systemsBuilt(), 1);  // the second run used the first one's built system
+    EXPECT_EQ(cached.prepared.telescope.get(), first.prepared.telescope.get());
     for (const sim::CaseRun* r : {&cached, &plain}) {
-        ASSERT_EQ(r->result.status, "ok");
+        ASSERT_TRUE(r->result.ok());
         EXPECT_EQ(r->result.total.xel.dynamic, first.result.total.xel.dynamic);
         EXPECT_EQ(r->result.total.el.dynamic, first.result.total.el.dynamic);
         EXPECT_EQ(r->result.control.el.dynamic, first.result.control.el.dynamic);

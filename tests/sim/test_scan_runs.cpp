@@ -58,7 +58,7 @@ TEST(ScanRuns, RigidStructureHasNoResidual) {
                                                      std::string(kSmallDaisy) + "  feedforward: true\n")
                               .string();
     CaseRun r = runCase(loadCase(c));
-    ASSERT_EQ(r.result.status, "ok") << r.result.error;
+    ASSERT_TRUE(r.result.ok()) << r.result.error;
     const auto& res = r.result;
     // The scan moves the axes (control errors well above noise) but the
     // residual, line of sight minus encoders, stays at numerical noise.
@@ -84,8 +84,8 @@ TEST(ScanRuns, FeedforwardReducesTheElevationControlContribution) {
     testing::TempDir dir;
     CaseRun off = runCase(loadCase(referenceScan(dir, false, 40)));
     CaseRun on = runCase(loadCase(referenceScan(dir, true, 40)));
-    ASSERT_EQ(off.result.status, "ok") << off.result.error;
-    ASSERT_EQ(on.result.status, "ok") << on.result.error;
+    ASSERT_TRUE(off.result.ok()) << off.result.error;
+    ASSERT_TRUE(on.result.ok()) << on.result.error;
     const double elOff = off.result.control.el.dynamic, elOn = on.result.control.el.dynamic;
     EXPECT_LT(elOn, 0.1 * elOff) << units::radToArcsec(elOn) << " vs " << units::radToArcsec(elOff) << " arcsec";
     EXPECT_LT(on.result.control.xel.dynamic, off.result.control.xel.dynamic);
@@ -95,7 +95,7 @@ TEST(ScanRuns, ScanAndWindTogether) {
     testing::TempDir dir;
     const std::string c = referenceScan(dir, true, 20, "wind: {source: synthetic, speed_ms: 8, angle_of_attack_deg: 45}\n");
     CaseRun r = runCase(loadCase(c));
-    ASSERT_EQ(r.result.status, "ok") << r.result.error;
+    ASSERT_TRUE(r.result.ok()) << r.result.error;
     EXPECT_NE(r.result.windDescription.find("synthetic"), std::string::npos);
     EXPECT_GT(r.result.total.el.dynamic, 0);
 }

@@ -83,7 +83,7 @@ TEST(ServoTimeDomain, SinusoidalCommandsMatchTheLinearClosedLoop) {
             e.frequencyHz = f;
             c.excitations.push_back(e);
             RunResult r = simulate(c, ref.spec, ref.control);
-            ASSERT_EQ(r.status, "ok") << r.error;
+            ASSERT_TRUE(r.ok()) << r.error;
             const auto& t = r.recording.channel("t");
             const auto& enc = r.recording.channel(k == 0 ? "az_enc" : "el_enc");
             const double pose = k == 0 ? 0.0 : c.elevation;
@@ -147,7 +147,7 @@ TEST(ServoTimeDomain, TorqueStepOnTheElevationStructureSettlesLikeTheLinearModel
     e.timeS = tStep;
     c.excitations.push_back(e);
     RunResult r = simulate(c, ref.spec, ref.control);
-    ASSERT_EQ(r.status, "ok") << r.error;
+    ASSERT_TRUE(r.ok()) << r.error;
     const auto& t = r.recording.channel("t");
     const auto& enc = r.recording.channel("el_enc");
 

@@ -47,7 +47,7 @@ TEST(Tracking, NoWindDynamicErrorIsNumericalNoiseAndStaticIsTheGravitySag) {
     for (double el : {20.0, 90.0}) {
         CaseSpec c = trackingCase(el, 5.0);
         RunResult r = simulate(c, spec, control);
-        ASSERT_EQ(r.status, "ok") << r.error;
+        ASSERT_TRUE(r.ok()) << r.error;
         EXPECT_LT(units::radToArcsec(r.total.xel.dynamic), kNoiseArcsec) << el;
         EXPECT_LT(units::radToArcsec(r.total.el.dynamic), kNoiseArcsec) << el;
         EXPECT_LT(units::radToArcsec(r.control.el.dynamic), kNoiseArcsec) << el;
@@ -96,8 +96,8 @@ TEST(Tracking, StatisticsUseEverySampleWhateverTheOutputRateAndEndAtTheDuration)
     RunResult full = simulate(c, spec, control);
     c.output.rateHz = 10;
     RunResult coarse = simulate(c, spec, control);
-    ASSERT_EQ(full.status, "ok") << full.error;
-    ASSERT_EQ(coarse.status, "ok") << coarse.error;
+    ASSERT_TRUE(full.ok()) << full.error;
+    ASSERT_TRUE(coarse.ok()) << coarse.error;
     EXPECT_GT(units::radToArcsec(full.total.xel.dynamic), 0.01) << "the torque step must excite the structure";
     EXPECT_EQ(full.total.xel.dynamic, coarse.total.xel.dynamic);
     EXPECT_EQ(full.residual.el.dynamic, coarse.residual.el.dynamic);
@@ -127,7 +127,7 @@ TEST(Tracking, PreloadThroughThePositionIntegratorOrAWarning) {
     CaseSpec c = trackingCase(30, 2.0);
     control.el.velocityKi = 0;  // P velocity loop: the position integrator holds the gravity torque
     RunResult r = simulate(c, spec, control);
-    ASSERT_EQ(r.status, "ok") << r.error;
+    ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_TRUE(r.warnings.empty());
     EXPECT_LT(units::radToArcsec(r.control.el.dynamic), kNoiseArcsec);
     control.el.positionKi = 0;  // nothing integrates: a transient, and the user is told
@@ -150,7 +150,7 @@ TEST(Tracking, DivergenceIsReportedWithTimeAndSignalAndKeepsThePartialSeries) {
     e.timeS = 0.1;
     c.excitations.push_back(e);
     RunResult r = simulate(c, spec, control);
-    EXPECT_EQ(r.status, "diverged");
+    EXPECT_EQ(r.status, RunStatus::Diverged);
     EXPECT_NE(r.error.find("diverged at t = "), std::string::npos) << r.error;
     EXPECT_NE(r.error.find("azimuth"), std::string::npos) << r.error;
     EXPECT_LT(r.simulatedS, 20.0);

@@ -65,7 +65,7 @@ std::string caseText(const std::string& model, const std::string& extra = "") {
 void makeRun(const fs::path& casePath, const fs::path& out) {
     const sim::CaseSpec c = sim::loadCase(casePath.string());
     const sim::CaseRun r = sim::runCase(c);
-    ASSERT_EQ(r.result.status, "ok") << r.result.error;
+    ASSERT_TRUE(r.result.ok()) << r.result.error;
     sim::writeRunDirectory(out.string(), c, r.result, r.provenance);
 }
 

@@ -224,7 +224,7 @@ TEST(WindOnTheReferenceModel, DynamicPointingErrorGrowsWithTheSquareOfTheSpeed) 
                                     std::to_string(speed) + ", angle_of_attack_deg: 0, ramp_s: 5}\n")
                 .string();
         sim::CaseRun r = sim::runCase(sim::loadCase(path));
-        ASSERT_EQ(r.result.status, "ok") << r.result.error;
+        ASSERT_TRUE(r.result.ok()) << r.result.error;
         pe.push_back(std::hypot(r.result.total.xel.dynamic, r.result.total.el.dynamic));
     }
     const double r1 = pe[1] / pe[0], r2 = pe[2] / pe[1];
