@@ -104,10 +104,10 @@ bool AxisController::preloadTorque(double torque) {
     return true;
 }
 
-linear::StateSpace AxisController::linearModel() const {
+lti::StateSpace AxisController::linearModel() const {
     const int nf = static_cast<int>(filters_.size());
     const int n = 2 + 2 * nf;
-    linear::StateSpace s;
+    lti::StateSpace s;
     s.dt = T_;
     s.inputs = {cfg_.axis + ".command", cfg_.axis + ".command_rate", cfg_.axis + ".command_acc",
                 cfg_.axis + ".encoder", cfg_.axis + ".motor_rate"};

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "controllers/control_config.hpp"
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
 namespace boresight::control {
 
@@ -63,7 +63,7 @@ public:
     void setState(const Eigen::VectorXd& x) { x_ = x; }
 
     /// Inputs [command, commandRate, commandAcc, encoder, motorRate], output [torque].
-    linear::StateSpace linearModel() const;
+    lti::StateSpace linearModel() const;
 
     bool saturated() const { return saturated_; }
     const AxisConfig& config() const { return cfg_; }

@@ -1,6 +1,7 @@
 # Core library sources, one folder per module.
 add_subdirectory(common)
 add_subdirectory(model)
+add_subdirectory(lti)
 add_subdirectory(linear)
 add_subdirectory(sim)
 add_subdirectory(pointing)

@@ -29,6 +29,6 @@ function(boresight_module_tests module)
     PROPERTIES LABELS ${module})
 endfunction()
 
-foreach(module common model linear sim pointing scan campaign controllers wind viz cli)
+foreach(module common model lti linear sim pointing scan campaign controllers wind viz cli)
   boresight_module_tests(${module})
 endforeach()

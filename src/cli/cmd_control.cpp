@@ -139,20 +139,20 @@ void runLinearize(const LinearizeArgs& a) {
     linear::ServoPlant plant =
         linear::buildServoPlant(*sys, control, {units::degToRad(a.azimuth), units::degToRad(a.elevation)});
     linear::ServoModel m = linear::closeServo(*sys, plant, control, a.loop == "open" ? a.axis : "");
-    linear::StateSpace s;
+    lti::StateSpace s;
     std::string in, out;
     if (a.loop == "open") {
         // L = -(encoder / loop_input): export with the sign folded in, so that
         // L is the return ratio (margins from its frequency response, e.g.
         // freqresp/bode in Octave; Octave's margin() is unreliable on a
         // 76-state discrete model: docs/control.md).
-        s = linear::select(m.closedLoop, {m.input(a.axis + ".loop_input")}, {m.output(a.axis + ".encoder")});
+        s = lti::select(m.closedLoop, {m.input(a.axis + ".loop_input")}, {m.output(a.axis + ".encoder")});
         s.C *= -1;
         s.D *= -1;
         in = a.axis + ".loop_input";
         out = "-" + a.axis + ".encoder";
     } else {
-        s = linear::select(m.closedLoop, {m.input(a.axis + ".command")}, {m.output(a.axis + ".encoder")});
+        s = lti::select(m.closedLoop, {m.input(a.axis + ".command")}, {m.output(a.axis + ".encoder")});
         in = a.axis + ".command";
         out = a.axis + ".encoder";
     }

@@ -36,14 +36,14 @@ VelocityLoopModel buildVelocityLoop(const model::BuiltSystem& sys, const ServoPl
     // (an eigenvalue at z = 1, slightly off with gravity acting on an
     // imperfectly balanced axis).
     v.stable = true;
-    const Eigen::VectorXcd ev = eigenvalues(m.closedLoop);
+    const Eigen::VectorXcd ev = lti::eigenvalues(m.closedLoop);
     for (int i = 0; i < ev.size(); ++i) {
         const bool integrator = std::abs(ev(i) - 1.0) < 1e-4;
         if (integrator ? std::abs(ev(i)) > 1.0 + 1e-6 : std::abs(ev(i)) >= 1.0) v.stable = false;
     }
     v.input = m.input(axis + ".command_rate");
     v.output = m.output(axis + ".encoder");
-    v.responder = std::make_shared<FrequencyResponder>(m.closedLoop);
+    v.responder = std::make_shared<lti::FrequencyResponder>(m.closedLoop);
     return v;
 }
 
@@ -58,7 +58,7 @@ LoopAnalysis analyzeLoop(const VelocityLoopModel& v, double kp, double ki, const
     };
     a.margins = computeMargins(L, opt.fMinHz, fMax, 6000);
     a.bandwidthHz = bandwidthHz(T, opt.fMinHz, fMax, 6000);
-    a.frequencyHz = logspace(opt.fMinHz, fMax, opt.points);
+    a.frequencyHz = lti::logspace(opt.fMinHz, fMax, opt.points);
     for (double f : a.frequencyHz) {
         a.openLoop.push_back(L(f));
         a.closedLoop.push_back(T(f));

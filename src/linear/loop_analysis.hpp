@@ -31,7 +31,7 @@ struct VelocityLoopModel {
     std::string axis;
     double samplePeriod = 0;
     bool stable = false;       // velocity loops and the other axis stable
-    std::shared_ptr<FrequencyResponder> responder;
+    std::shared_ptr<lti::FrequencyResponder> responder;
     int input = 0, output = 0;
     std::complex<double> Gv(double fHz) const { return (*responder)(input, output, fHz); }
     std::complex<double> L(double fHz, double kp, double ki) const;

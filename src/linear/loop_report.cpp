@@ -19,7 +19,7 @@ nlohmann::json marginsJson(const LoopAnalysis& a, double elevationDeg) {
             {"phase_crossover_hz", num(a.margins.phaseCrossoverHz)},
             {"gain_crossovers", gc},
             {"phase_crossovers", pc},
-            {"closed_loop_stable", isStable(a.closed.closedLoop)}};
+            {"closed_loop_stable", lti::isStable(a.closed.closedLoop)}};
 }
 
 std::string csvResponse(const std::vector<double>& f, const std::vector<std::complex<double>>& h) {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
 namespace boresight::linear {
 namespace {
@@ -34,7 +34,7 @@ double wrapPhaseMargin(std::complex<double> l) {
 
 Margins computeMargins(const FrequencyFunction& L, double f0, double f1, int points) {
     Margins m;
-    const std::vector<double> f = logspace(f0, f1, points);
+    const std::vector<double> f = lti::logspace(f0, f1, points);
     std::vector<std::complex<double>> l(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) l[i] = L(f[i]);
 
@@ -72,7 +72,7 @@ double bandwidthHz(const FrequencyFunction& T, double f0, double f1, int points)
     const double dc = std::abs(T(f0));
     const double threshold = std::log(dc) - 3.0 / 20.0 * std::log(10.0);
     auto g = [&](double fr) { return std::log(std::abs(T(fr))) - threshold; };
-    const std::vector<double> f = logspace(f0, f1, points);
+    const std::vector<double> f = lti::logspace(f0, f1, points);
     double prev = g(f[0]);
     for (std::size_t i = 1; i < f.size(); ++i) {
         const double cur = g(f[i]);

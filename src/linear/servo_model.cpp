@@ -43,7 +43,7 @@ Eigen::VectorXd generalizedForceOfTorque(const model::BuiltSystem& sys, const Si
     return out;
 }
 
-StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, const MechanicalModel& mech,
+lti::StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, const MechanicalModel& mech,
                       const control::ControlConfig& control, const PlantExtras& extras) {
     const std::vector<PositionOutput>& extra = extras.outputs;
     const int n = static_cast<int>(mech.M.rows());
@@ -58,7 +58,7 @@ StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, cons
         if (a->lagS > 0) ++lagStates;
     const int N = 2 * n + lagStates;
     const int nIn = 2 + static_cast<int>(extras.inputs.size());
-    StateSpace p;
+    lti::StateSpace p;
     p.A = MatrixXd::Zero(N, N);
     p.B = MatrixXd::Zero(N, nIn);
     for (std::size_t i = 0; i < extras.inputs.size(); ++i) {
@@ -112,20 +112,20 @@ control::AxisController makeController(const model::BuiltSystem& sys, const cont
     return control::AxisController(cfg, control.samplePeriod(), limit, cfg.inertia ? *cfg.inertia : inertia);
 }
 
-StateSpace closeLoops(const StateSpace& P, const control::AxisController& caz, const control::AxisController& cel,
+lti::StateSpace closeLoops(const lti::StateSpace& P, const control::AxisController& caz, const control::AxisController& cel,
                       const std::string& openAxis) {
     P.check();
     if (P.numInputs() < 2 || P.numOutputs() < 4) throw std::invalid_argument("closeLoops: plant shape");
     const int nd = P.numInputs() - 2;  // disturbance inputs, passed through
     if (P.D.norm() != 0) throw std::invalid_argument("closeLoops: sampled plant must have no feedthrough");
-    const StateSpace K[2] = {caz.linearModel(), cel.linearModel()};
+    const lti::StateSpace K[2] = {caz.linearModel(), cel.linearModel()};
     const int np = P.states(), n1 = K[0].states(), n2 = K[1].states();
     const int N = np + n1 + n2;
     const int po = P.numOutputs();
     const bool open[2] = {openAxis == "az", openAxis == "el"};
     const int extIn = 6 + (openAxis.empty() ? 0 : 1) + nd;
     const int dist0 = extIn - nd;
-    StateSpace s;
+    lti::StateSpace s;
     s.dt = P.dt;
     s.A = MatrixXd::Zero(N, N);
     s.B = MatrixXd::Zero(N, extIn);
@@ -143,7 +143,7 @@ StateSpace closeLoops(const StateSpace& P, const control::AxisController& caz, c
         if (open[k]) Din(3, 6) = 1;
         else Cin.block(3, 0, 1, np) = P.C.row(2 * k);
         Cin.block(4, 0, 1, np) = P.C.row(2 * k + 1);
-        const StateSpace& c = K[k];
+        const lti::StateSpace& c = K[k];
         const int nc = c.states();
         // Controller state update and output.
         s.A.block(offset[k], 0, nc, N) += c.B * Cin;
@@ -186,7 +186,7 @@ ServoPlant buildServoPlant(const model::BuiltSystem& sys, const control::Control
     std::vector<double> delays(p.plant.numInputs(), 0.0);  // disturbances: no delay
     delays[0] = control.az.delayS;
     delays[1] = control.el.delayS;
-    p.plantDiscrete = discretizeZoh(p.plant, p.samplePeriod, delays);
+    p.plantDiscrete = lti::discretizeZoh(p.plant, p.samplePeriod, delays);
     p.inertiaAz = axisInertia(sys, p.equilibrium.state, sys.requireDrive("az"));
     p.inertiaEl = axisInertia(sys, p.equilibrium.state, sys.requireDrive("el"));
     return p;

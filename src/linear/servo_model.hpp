@@ -21,7 +21,7 @@
 #include "controllers/axis_controller.hpp"
 #include "controllers/control_config.hpp"
 #include "src/linear/mechanics.hpp"
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
 namespace boresight::linear {
 
@@ -59,14 +59,14 @@ Eigen::VectorXd generalizedForceOfTorque(const model::BuiltSystem& sys, const Si
 struct ServoPlant {
     Equilibrium equilibrium;
     MechanicalModel mechanics;
-    StateSpace plant;          // continuous
-    StateSpace plantDiscrete;  // ZOH at the control sample period, with delays
+    lti::StateSpace plant;          // continuous
+    lti::StateSpace plantDiscrete;  // ZOH at the control sample period, with delays
     double inertiaAz = 0, inertiaEl = 0;  // rigid-axis inertia incl. motor (kg m^2)
     double samplePeriod = 0;
 };
 
 struct ServoModel {
-    StateSpace closedLoop;     // discrete
+    lti::StateSpace closedLoop;     // discrete
     std::string openAxis;      // "" if both loops are closed
     double inertiaAz = 0, inertiaEl = 0;
 
@@ -79,7 +79,7 @@ struct ServoModel {
 double axisInertia(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
 
 /// Continuous plant about an equilibrium (structure + drive lags).
-StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, const MechanicalModel& mech,
+lti::StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, const MechanicalModel& mech,
                       const control::ControlConfig& control, const PlantExtras& extra = {});
 
 /// Controllers of both axes as used by the linear model and the simulation.
@@ -101,7 +101,7 @@ ServoModel closeServo(const model::BuiltSystem& sys, const ServoPlant& plant, co
                       const std::string& openAxis = "");
 
 /// Close the loops of a discrete plant with the two controllers.
-StateSpace closeLoops(const StateSpace& plantDiscrete, const control::AxisController& az,
+lti::StateSpace closeLoops(const lti::StateSpace& plantDiscrete, const control::AxisController& az,
                       const control::AxisController& el, const std::string& openAxis);
 
 }  // namespace boresight::linear

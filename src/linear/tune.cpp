@@ -152,7 +152,7 @@ TuneResult tuneAxis(const model::BuiltSystem& sys, const control::ControlConfig&
     best.evaluations = evals;
     best.met = true;
     for (const auto& a : best.analyses) {
-        if (!isStable(a.closed.closedLoop)) best.met = false;
+        if (!lti::isStable(a.closed.closedLoop)) best.met = false;
         if (std::abs(a.bandwidthHz / tg.bandwidthHz - 1) > 0.10) best.met = false;
         if (std::abs(a.margins.phaseMarginDeg - tg.phaseMarginDeg) > 5) best.met = false;
         if (tg.gainMarginDb && std::abs(a.margins.gainMarginDb - *tg.gainMarginDb) > 2) best.met = false;

@@ -29,7 +29,7 @@ ServoEventHandler::ServoEventHandler(const model::BuiltSystem& sys, std::shared_
     : sys_(sys), stage_(std::move(stage)), controllers_(std::move(controllers)), T_(T),
       commands_(std::move(commands)), observer_(std::move(observer)) {
     for (int k = 0; k < 2; ++k) {
-        // Same rounding as linear::discretizeZoh.
+        // Same rounding as lti::discretizeZoh.
         d_[k] = static_cast<int>(std::floor(delays[k] / T + 1e-12));
         f_[k] = delays[k] / T - d_[k];
         if (f_[k] < 1e-12) f_[k] = 0;

@@ -28,7 +28,7 @@ AxisConfig configWithFilters() {
 TEST(AxisController, StepEqualsLinearModelWhenUnsaturated) {
     const double T = 0.005;
     AxisController ctl(configWithFilters(), T, 0.0, 1.0e5);
-    linear::StateSpace lin = ctl.linearModel();
+    lti::StateSpace lin = ctl.linearModel();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(lin.states());
     std::mt19937_64 g(7);
     std::normal_distribution<double> N(0, 1);

@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "src/linear/margins.hpp"
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::linear {
@@ -105,7 +105,7 @@ TEST(Octave, MarginOfALowOrderDiscreteLoop) {
     // 7.3 / control 3.4's margin() misses the gain crossover and returns
     // PM = 180 deg: its |z| = 1 root filter; the full-model check above uses
     // freqresp instead.)
-    StateSpace c;
+    lti::StateSpace c;
     c.A = Eigen::MatrixXd::Zero(2, 2);
     c.A << 0, 1, 0, -20;
     c.B = Eigen::MatrixXd::Zero(2, 1);
@@ -115,8 +115,8 @@ TEST(Octave, MarginOfALowOrderDiscreteLoop) {
     c.D = Eigen::MatrixXd::Zero(1, 1);
     testing::TempDir dir;
     for (int delaySamples : {0}) {
-        StateSpace d = discretizeZoh(c, 0.01, 0.01 * delaySamples);
-        FrequencyResponder fr(d);
+        lti::StateSpace d = lti::discretizeZoh(c, 0.01, 0.01 * delaySamples);
+        lti::FrequencyResponder fr(d);
         Margins ours = computeMargins([&](double f) { return fr(0, 0, f); }, 0.01, 49.9);
         const std::string script =
             "pkg load control;\nd = c2d(ss([0 1; 0 -20], [0; 120], [1 0], 0), 0.01, 'zoh');\n" +

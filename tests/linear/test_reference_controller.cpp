@@ -35,7 +35,7 @@ TEST(ReferenceController, MeetsThePublishedTargets) {
         LoopAnalysisOptions o;
         o.points = 10;
         LoopAnalysis a = analyzeAxisLoop(*sys, control, {0.0, t.el * M_PI / 180}, t.axis, o);
-        ASSERT_TRUE(isStable(a.closed.closedLoop)) << t.axis << " EL " << t.el;
+        ASSERT_TRUE(lti::isStable(a.closed.closedLoop)) << t.axis << " EL " << t.el;
         EXPECT_NEAR(a.margins.phaseMarginDeg, t.pm, kPmTol) << t.axis << " EL " << t.el;
         EXPECT_NEAR(a.bandwidthHz / t.bw, 1.0, kBwTol) << t.axis << " EL " << t.el;
         if (std::string(t.axis) == "az") {
@@ -55,7 +55,7 @@ TEST(ReferenceController, ClosedLoopEqualsLOverOnePlusL) {
     control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
     ServoPlant plant = buildServoPlant(*sys, control, {0.0, 0.5});
     ServoModel closed = closeServo(*sys, plant, control, "");
-    FrequencyResponder T(closed.closedLoop);
+    lti::FrequencyResponder T(closed.closedLoop);
     for (const char* axis : {"az", "el"}) {
         LoopAnalysis a = analyzeAxisLoop(*sys, plant, control, axis);
         for (std::size_t i = 0; i < a.frequencyHz.size(); i += 97) {

@@ -66,7 +66,7 @@ TEST(ServoTimeDomain, SinusoidalCommandsMatchTheLinearClosedLoop) {
     const double elDeg = 60;
     linear::ServoPlant plant = linear::buildServoPlant(*sys, ref.control, {0.0, units::degToRad(elDeg)});
     linear::ServoModel closed = linear::closeServo(*sys, plant, ref.control, "");
-    linear::FrequencyResponder T(closed.closedLoop);
+    lti::FrequencyResponder T(closed.closedLoop);
 
     for (const char* axis : {"az", "el"}) {
         const int k = std::string(axis) == "az" ? 0 : 1;
@@ -89,7 +89,7 @@ TEST(ServoTimeDomain, SinusoidalCommandsMatchTheLinearClosedLoop) {
             const double pose = k == 0 ? 0.0 : c.elevation;
 
             // The linear model driven by the same sampled command, from rest.
-            const linear::StateSpace& L = closed.closedLoop;
+            const lti::StateSpace& L = closed.closedLoop;
             Eigen::VectorXd x = Eigen::VectorXd::Zero(L.states());
             std::vector<double> yLin, yNl, yTrans;
             const std::complex<double> g = T(closed.input(std::string(axis) + ".command"),
@@ -151,7 +151,7 @@ TEST(ServoTimeDomain, TorqueStepOnTheElevationStructureSettlesLikeTheLinearModel
     const auto& t = r.recording.channel("t");
     const auto& enc = r.recording.channel("el_enc");
 
-    const linear::StateSpace& L = closed.closedLoop;
+    const lti::StateSpace& L = closed.closedLoop;
     const int din = closed.input("el_structure.torque"), out = closed.output("el.encoder");
     Eigen::VectorXd x = Eigen::VectorXd::Zero(L.states());
     double peak = 0, worst = 0;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace boresight::linear {
+namespace boresight::lti {
 
 /// x' = A x + B u, y = C x + D u (dt == 0), or x[k+1] = A x[k] + B u[k],
 /// y[k] = C x[k] + D u[k] (dt > 0, sample period in s).
@@ -79,4 +79,4 @@ bool isStable(const StateSpace& sys);
 /// Eigenvalues (after dropping disconnected states and balancing).
 Eigen::VectorXcd eigenvalues(const StateSpace& sys);
 
-}  // namespace boresight::linear
+}  // namespace boresight::lti

@@ -5,9 +5,9 @@
 #include <complex>
 #include <random>
 
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
-namespace boresight::linear {
+namespace boresight::lti {
 namespace {
 
 using cd = std::complex<double>;
@@ -134,4 +134,4 @@ TEST(Stability, ZeroGainIntegratorIsIgnored) {
 }
 
 }  // namespace
-}  // namespace boresight::linear
+}  // namespace boresight::lti

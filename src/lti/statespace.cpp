@@ -1,11 +1,11 @@
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace boresight::linear {
+namespace boresight::lti {
 
 using Eigen::MatrixXd;
 
@@ -348,4 +348,4 @@ bool isStable(const StateSpace& sys) {
     return sys.dt > 0 ? v < 1.0 : v < 0.0;
 }
 
-}  // namespace boresight::linear
+}  // namespace boresight::lti
