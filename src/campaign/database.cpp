@@ -2,7 +2,6 @@
 
 #include <sqlite3.h>
 
-#include <ctime>
 #include <filesystem>
 #include <functional>
 
@@ -427,15 +426,6 @@ std::string Database::integrityCheck() {
     std::string out;
     while (s.step()) out += (out.empty() ? "" : "; ") + s.text(0);
     return out;
-}
-
-std::string utcNow() {
-    std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char b[32];
-    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return b;
 }
 
 }  // namespace boresight::campaign

@@ -10,20 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "src/campaign/case_result.hpp"
+
 struct sqlite3;
 
 namespace boresight::campaign {
-
-/// What a worker reports for one case.
-struct CaseResult {
-    std::string runStatus;          ///< ok | diverged | failed | input-error | invalid | crashed | timeout | error
-    std::string error;              ///< "" when ok
-    std::string runDir;             ///< relative to the campaign folder ("" if none was written)
-    std::string worker, host;       ///< who ran it
-    std::string finishedUtc;
-    double elapsedS = 0;            ///< wall seconds of the whole case in the worker (parse, build, run, write)
-    nlohmann::json summary;         ///< summary.json content (null if the case never ran)
-};
 
 /// One row of the `cases` table. Figures are arcsec; times seconds.
 struct CaseRow {
@@ -102,8 +93,5 @@ private:
     sqlite3* db_ = nullptr;
     std::string path_;
 };
-
-/// Current UTC time, ISO 8601 with seconds ("2025-01-31T12:00:00Z").
-std::string utcNow();
 
 }  // namespace boresight::campaign

@@ -23,6 +23,7 @@
 #include "src/campaign/worker.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/utc_time.hpp"
 #include "src/sim/run_case.hpp"
 
 namespace fs = std::filesystem;

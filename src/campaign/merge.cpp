@@ -8,6 +8,7 @@
 #include "src/campaign/database.hpp"
 #include "src/campaign/folder.hpp"
 #include "src/common/error.hpp"
+#include "src/common/utc_time.hpp"
 
 namespace fs = std::filesystem;
 

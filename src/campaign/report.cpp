@@ -19,6 +19,7 @@
 #include "src/campaign/table.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/utc_time.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/loop_analysis.hpp"
 #include "src/model/builder.hpp"

@@ -14,6 +14,7 @@
 
 #include "src/campaign/sweep.hpp"
 #include "src/common/error.hpp"
+#include "src/common/utc_time.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/sim/run_output.hpp"
 

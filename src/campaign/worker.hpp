@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "src/campaign/database.hpp"
+#include "src/campaign/case_result.hpp"
 
 namespace boresight::sim {
 class ModelCache;
