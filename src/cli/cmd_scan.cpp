@@ -21,6 +21,7 @@
 #include "src/scan/trajectory.hpp"
 #include "src/sim/scan_case.hpp"
 #include "viz/plot.hpp"
+#include "viz/scan_plots.hpp"
 
 namespace boresight::cli {
 namespace {
@@ -75,7 +76,11 @@ void run(const PreviewArgs& a, const std::map<std::string, bool>& given) {
         o.limitsSource = "placeholders unless given on the command line (the case names no model)";
     }
     o.limits = lim;
-    scan::writeScanPreview(a.casePath, a.outDir, o);
+    // The data in scan, the plots in viz, from one computed preview.
+    const scan::ScanPreview preview = scan::calcScanPreview(a.casePath, o);
+    scan::writeScanPreviewData(preview, a.outDir);
+    viz::writeScanPreviewPlots(preview, a.outDir);
+    std::cout << scan::describeScanPreview(preview, a.outDir);
 }
 
 CommandRegistrar reg(60, [](CLI::App& app) {

@@ -29,6 +29,7 @@
 #include "viz/bode_plot.hpp"
 #include "viz/render_run.hpp"
 #include "viz/run_plots.hpp"
+#include "viz/scan_plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -248,7 +249,13 @@ void stepScan(TourContext& t) {
     scan::PreviewOptions po;
     po.limits = sim::axisLimitsFromModel(t.spec);
     po.limitsSource = "from the model";
-    scan::writeScanPreview((t.dir / "cases" / "scan-el20.yaml").string(), (t.dir / "scan_preview").string(), po);
+    {
+        const std::string previewDir = (t.dir / "scan_preview").string();
+        const scan::ScanPreview preview = scan::calcScanPreview((t.dir / "cases" / "scan-el20.yaml").string(), po);
+        scan::writeScanPreviewData(preview, previewDir);
+        viz::writeScanPreviewPlots(preview, previewDir);
+        std::cout << scan::describeScanPreview(preview, previewDir);
+    }
     viz::writePointingPlot(res["scan-el20-ff"], "Lissajous-daisy scan at EL 20 deg, feedforward on",
                            (t.dir / "scan_el20_ff_pe").string());
     viz::writePointingPlot(res["scan-el20"], "Lissajous-daisy scan at EL 20 deg, feedforward off",
