@@ -1,12 +1,9 @@
 #include "viz/render_run.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -14,9 +11,8 @@
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
-#include "src/common/yaml_util.hpp"
 #include "src/model/parser.hpp"
-#include "src/sim/run_output.hpp"
+#include "src/sim/run_directory.hpp"
 #include "viz/render_video.hpp"
 
 namespace fs = std::filesystem;
@@ -58,87 +54,43 @@ std::string formatDeg(double rad) {
 
 // ------------------------------------------------------------- run record
 
-RunRecord loadRunRecord(const std::string& dirIn) {
+RunRecord makeRunRecord(const sim::RunDirectory& d) {
     RunRecord r;
-    r.dir = dirIn;
-    const fs::path dir(dirIn);
-    std::error_code ec;
-    if (!fs::exists(dir, ec)) throw InputError(dirIn, "", "no such run directory");
-    if (!fs::is_directory(dir, ec))
-        throw InputError(dirIn, "", "not a directory: give a run directory written by `boresight run CASE --out DIR`");
-    const fs::path summaryPath = dir / "summary.json", resolvedPath = dir / "case.resolved.yaml",
-                   h5Path = dir / "timeseries.h5";
-    if (!fs::exists(summaryPath)) {
-        if (fs::exists(h5Path) || fs::exists(resolvedPath))
-            throw InputError(dirIn, "summary.json",
-                             "missing: the run is incomplete (it did not finish, or is still being written); "
-                             "rerun the case");
-        throw InputError(dirIn, "",
-                         "not a run directory: it has no summary.json, case.resolved.yaml or timeseries.h5 "
-                         "(written by `boresight run CASE --out DIR`)");
-    }
-    for (const fs::path& p : {resolvedPath, h5Path})
-        if (!fs::exists(p))
-            throw InputError(dirIn, p.filename().string(), "missing: the run directory is incomplete or damaged");
-
-    // summary.json
-    nlohmann::json summary;
-    try {
-        summary = nlohmann::json::parse(readFile(summaryPath));
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(summaryPath.string(), "", std::string("not valid JSON: ") + e.what());
-    }
-    auto stringKey = [&](const char* key, bool required) -> std::string {
-        auto it = summary.find(key);
-        if (it == summary.end() || it->is_null()) {
-            if (required) throw InputError(summaryPath.string(), key, "missing");
-            return "";
-        }
-        if (!it->is_string()) throw InputError(summaryPath.string(), key, "expected a string");
-        return it->get<std::string>();
-    };
-    r.caseName = stringKey("case", true);
-    r.status = stringKey("status", true);
-    r.error = stringKey("error", false);
-
-    // case.resolved.yaml
-    const YamlNode resolved = YamlNode::loadFile(resolvedPath);
-    const YamlNode prov = resolved.at("provenance");
-    r.modelFile = prov.getString("model_file");
-    r.modelSha256 = prov.getString("model_sha256");
-    const std::string caseText = resolved.getString("case");
-    const YamlNode caseRoot = YamlNode::loadString(caseText, resolvedPath.string() + " (case:)");
-    if (auto ov = caseRoot.find("overrides")) {
-        if (!ov->isSequence()) ov->fail("expected a list of ELEMENT[NAME]/...@ATTRIBUTE=VALUE strings");
-        for (std::size_t i = 0; i < ov->size(); ++i) r.overrides.push_back((*ov)[i].asString());
-    }
-
-    // timeseries.h5
-    r.frames = sim::readRecordedFrames(h5Path.string());
+    r.dir = d.dir;
+    r.resolvedPath = d.resolvedPath;
+    r.caseName = d.summary.caseName;
+    r.status = d.summary.status;
+    r.error = d.summary.error;
+    r.modelFile = d.resolved.provenance.modelFile;
+    r.modelSha256 = d.resolved.provenance.modelSha256;
+    r.overrides = d.resolved.overrides;
+    r.frames = d.readFrames();
     const std::size_t finite = sim::firstNonFiniteFrame(r.frames);
     if (finite == 0)
-        throw InputError(h5Path.string(), "/frames/q",
+        throw InputError(d.timeseriesPath, "/frames/q",
                          "the first frame already has non-finite coordinates: nothing can be drawn");
     if (finite < r.frames.count()) {
         r.droppedFrames = r.frames.count() - finite;
         r.frames.time.resize(finite);
         r.frames.q.resize(finite * static_cast<std::size_t>(r.frames.nq));
     }
-    r.t = sim::readChannel(h5Path.string(), "t");
-    r.peXel = sim::readChannel(h5Path.string(), "pe_xel");
-    r.peEl = sim::readChannel(h5Path.string(), "pe_el");
-    r.azEnc = sim::readChannel(h5Path.string(), "az_enc");
-    r.elEnc = sim::readChannel(h5Path.string(), "el_enc");
+    r.t = d.readChannel("t");
+    r.peXel = d.readChannel("pe_xel");
+    r.peEl = d.readChannel("pe_el");
+    r.azEnc = d.readChannel("az_enc");
+    r.elEnc = d.readChannel("el_enc");
     for (const auto* v : {&r.peXel, &r.peEl, &r.azEnc, &r.elEnc})
         if (v->size() != r.t.size())
-            throw InputError(h5Path.string(), "/timeseries",
+            throw InputError(d.timeseriesPath, "/timeseries",
                              "channels of different lengths (t has " + std::to_string(r.t.size()) + " samples)");
     return r;
 }
 
+RunRecord loadRunRecord(const std::string& dir) { return makeRunRecord(sim::readRunDirectory(dir)); }
+
 RunModel loadRunModel(const RunRecord& run, bool allowChanged, const std::string& modelFile) {
     RunModel m;
-    const std::string resolvedPath = (fs::path(run.dir) / "case.resolved.yaml").string();
+    const std::string& resolvedPath = run.resolvedPath;
     m.modelFile = modelFile.empty() ? run.modelFile : modelFile;
     if (!fs::exists(m.modelFile)) {
         if (modelFile.empty())

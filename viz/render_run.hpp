@@ -16,15 +16,16 @@
 #include <vector>
 
 #include "src/model/builder.hpp"
-#include "src/sim/frames_reader.hpp"
+#include "src/sim/run_directory.hpp"
 #include "viz/render_image.hpp"
 #include "viz/render_sequence.hpp"
 
 namespace boresight::viz {
 
-/// A run directory as read for rendering. Angles in rad, times in s.
+/// What a rendering needs of a run directory (sim::readRunDirectory). Angles
+/// in rad, times in s.
 struct RunRecord {
-    std::string dir;
+    std::string dir, resolvedPath;        // the run directory and its case.resolved.yaml
     std::string caseName, status, error;  // summary.json ("ok" | "diverged" | "failed")
     std::string modelFile, modelSha256;   // case.resolved.yaml provenance.model_file / model_sha256
     std::vector<std::string> overrides;   // the case's `overrides:` (model --set strings)
@@ -34,10 +35,15 @@ struct RunRecord {
     std::vector<double> azEnc, elEnc;     // /timeseries az_enc, el_enc (rad)
 };
 
-/// Read a run directory. Throws InputError naming the directory or file and
-/// the reason if the directory does not exist, is not a run directory, is
-/// incomplete (no summary.json: the run did not finish), or a file is
-/// unreadable or malformed (missing key, no frames, series of unequal length).
+/// The rendering's view of a run directory read by sim::readRunDirectory:
+/// its frames (/frames) and the channels t, pe_xel, pe_el, az_enc, el_enc.
+/// Throws InputError naming the file and dataset if the run has no frames,
+/// its first frame is not finite, a channel is missing or the channels differ
+/// in length.
+RunRecord makeRunRecord(const sim::RunDirectory& run);
+
+/// makeRunRecord(sim::readRunDirectory(dir)): InputError also for a
+/// directory that is missing, incomplete or not a run directory.
 RunRecord loadRunRecord(const std::string& dir);
 
 /// The run's model, rebuilt for rendering.

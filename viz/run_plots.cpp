@@ -1,17 +1,12 @@
 #include "viz/run_plots.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
-#include "src/sim/run_output.hpp"
 #include "viz/plot.hpp"
 
 namespace boresight::viz {
@@ -83,35 +78,24 @@ void writePointingPlot(const sim::RunResult& run, const std::string& title, cons
     plotTrace(tr, title, basePath);
 }
 
-void writePointingPlotFromRunDir(const std::string& runDir, const std::string& title, const std::string& basePath) {
-    namespace fs = std::filesystem;
-    const fs::path summaryPath = fs::path(runDir) / "summary.json";
-    const fs::path h5 = fs::path(runDir) / "timeseries.h5";
-    std::ifstream in(summaryPath);
-    if (!in) throw InputError(summaryPath.string(), "", "cannot read: not a run directory");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(summaryPath.string(), "", std::string("not valid JSON: ") + e.what());
-    }
+void writePointingPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath) {
     Trace tr;
-    const char* groups[3] = {"pe_arcsec", "control_arcsec", "residual_arcsec"};
-    const char* axisKey[2] = {"xel", "el"};
-    try {
-        tr.statsStart = j.at("statistics_window_s").at(0).get<double>();
-        for (int a = 0; a < 2; ++a)
-            for (int k = 0; k < 3; ++k) {
-                const auto& s = j.at(groups[k]).at(axisKey[a]);
-                tr.staticRad[a][k] = units::arcsecToRad(s.at("static").get<double>());
-                tr.dynamicRad[a][k] = units::arcsecToRad(s.at("dynamic").get<double>());
-            }
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(summaryPath.string(), "", std::string("no pointing statistics (") + e.what() + ")");
-    }
-    tr.t = sim::readChannel(h5.string(), "t");
+    tr.statsStart = run.summary.statsStart;
+    const sim::RunSummary::Axes* stats[3] = {&run.summary.total, &run.summary.control, &run.summary.residual};
     for (int a = 0; a < 2; ++a)
-        for (int k = 0; k < 3; ++k) tr.v[a][k] = sim::readChannel(h5.string(), kChannels[a][k]);
+        for (int k = 0; k < 3; ++k) {
+            const sim::SeriesStats& s = a == 0 ? stats[k]->xel : stats[k]->el;
+            tr.staticRad[a][k] = s.staticValue;
+            tr.dynamicRad[a][k] = s.dynamic;
+            if (!std::isfinite(s.staticValue) || !std::isfinite(s.dynamic))
+                throw InputError(run.summaryPath, "", "no pointing statistics (null in the summary: no samples "
+                                                      "in the statistics window, or the run diverged)");
+        }
+    if (!std::isfinite(tr.statsStart))
+        throw InputError(run.summaryPath, "statistics_window_s", "no statistics window (null)");
+    tr.t = run.readChannel("t");
+    for (int a = 0; a < 2; ++a)
+        for (int k = 0; k < 3; ++k) tr.v[a][k] = run.readChannel(kChannels[a][k]);
     plotTrace(tr, title, basePath);
 }
 

@@ -2,6 +2,7 @@
 // Plots of recorded runs (through the plot module viz/plot.hpp).
 #include <string>
 
+#include "src/sim/run_directory.hpp"
 #include "src/sim/simulation.hpp"
 
 namespace boresight::viz {
@@ -12,8 +13,9 @@ namespace boresight::viz {
 void writePointingPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath);
 
 /// The same plot from a run directory written by `boresight run` or a
-/// campaign (timeseries.h5 and summary.json). Throws InputError naming the
-/// file if the directory holds no complete run.
-void writePointingPlotFromRunDir(const std::string& runDir, const std::string& title, const std::string& basePath);
+/// campaign, as sim::readRunDirectory returns it (statistics from the
+/// summary, channels read from timeseries.h5). Throws InputError naming the
+/// file and dataset if a channel is missing.
+void writePointingPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath);
 
 }  // namespace boresight::viz

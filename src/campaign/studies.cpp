@@ -16,6 +16,7 @@
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
 #include "src/common/error.hpp"
+#include "src/sim/run_directory.hpp"
 #include "viz/plot.hpp"
 #include "viz/run_plots.hpp"
 
@@ -417,8 +418,8 @@ StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o) {
             const std::string title = "Lissajous-daisy scan at EL " + el + " deg, feedforward " + ffText(ff);
             try {
                 fs::create_directories(fs::path(r.outDir) / "plots");
-                viz::writePointingPlotFromRunDir((fs::path(r.campaignDir) / best[ff]->runDir).string(), title,
-                                                 (fs::path(r.outDir) / "plots" / stem).string());
+                viz::writePointingPlot(sim::readRunDirectory((fs::path(r.campaignDir) / best[ff]->runDir).string()),
+                                       title, (fs::path(r.outDir) / "plots" / stem).string());
                 md << "![" << title << "](plots/" << stem << ".png)\n\n";
             } catch (const std::exception& e) {
                 md << "> Time plot left out: " << e.what() << "\n\n";

@@ -5,9 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -16,6 +14,7 @@
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "src/common/utc_time.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,15 +42,6 @@ void writeVector(H5::Group& g, const std::string& name, const std::vector<double
     H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
     if (!v.empty()) ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
     writeAttr(ds, "units", unit);
-}
-
-std::string utcNow() {
-    std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    std::ostringstream ss;
-    ss << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
-    return ss.str();
 }
 
 }  // namespace
@@ -133,11 +123,6 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
         throw RunError("cannot write " + path + ": HDF5: " + e.getDetailMsg());
     }
     out.commit();
-}
-
-const std::vector<std::string>& runDirectoryFiles() {
-    static const std::vector<std::string> files = {"summary.json", "timeseries.h5", "case.resolved.yaml"};
-    return files;
 }
 
 void checkRunDirectory(const std::string& dirIn, const std::string& option) {
@@ -227,55 +212,6 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
     fs::rename(tmp, dir);
     fs::remove_all(old, ec);
     return dir.string();
-}
-
-std::vector<double> readChannel(const std::string& h5path, const std::string& name) {
-    try {
-        H5::Exception::dontPrint();
-        H5::H5File file(h5path, H5F_ACC_RDONLY);
-        H5::DataSet ds = file.openDataSet("/timeseries/" + name);
-        hsize_t n = 0;
-        ds.getSpace().getSimpleExtentDims(&n);
-        std::vector<double> v(n);
-        if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
-        return v;
-    } catch (const H5::Exception& e) {
-        throw InputError(h5path, "/timeseries/" + name, "cannot read: " + e.getDetailMsg());
-    }
-}
-
-std::string timeseriesToCsv(const std::string& h5path) {
-    std::vector<std::string> names;
-    try {
-        H5::Exception::dontPrint();
-        H5::H5File file(h5path, H5F_ACC_RDONLY);
-        H5::Group g = file.openGroup("/timeseries");
-        if (g.attrExists("columns")) {
-            H5::Attribute a = g.openAttribute("columns");
-            std::string order;
-            a.read(a.getStrType(), order);
-            std::istringstream in(order);
-            for (std::string n; std::getline(in, n, ',');) names.push_back(n);
-        } else {
-            for (hsize_t i = 0; i < g.getNumObjs(); ++i) names.push_back(g.getObjnameByIdx(i));
-        }
-    } catch (const H5::Exception& e) {
-        throw InputError(h5path, "", "not a boresight time-series file: " + e.getDetailMsg());
-    }
-    // Keep t first.
-    std::stable_partition(names.begin(), names.end(), [](const std::string& n) { return n == "t"; });
-    std::vector<std::vector<double>> cols;
-    for (const auto& n : names) cols.push_back(readChannel(h5path, n));
-    std::ostringstream csv;
-    csv.precision(12);
-    for (std::size_t i = 0; i < names.size(); ++i) csv << (i ? "," : "") << names[i];
-    csv << "\n";
-    const std::size_t rows = cols.empty() ? 0 : cols[0].size();
-    for (std::size_t r = 0; r < rows; ++r) {
-        for (std::size_t i = 0; i < cols.size(); ++i) csv << (i ? "," : "") << cols[i][r];
-        csv << "\n";
-    }
-    return csv.str();
 }
 
 }  // namespace boresight::sim

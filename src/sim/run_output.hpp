@@ -1,5 +1,6 @@
 #pragma once
-// The run directory (docs/case-format.md, "Outputs"):
+// Writing the run directory (docs/case-format.md, "Outputs"; the format and
+// its reader: src/sim/run_directory.hpp):
 //   summary.json        pointing statistics (arcsec), timings, status
 //   timeseries.h5       recorded signals (SI units, see each dataset's "units")
 //                       and body coordinates for rendering (/frames)
@@ -10,14 +11,10 @@
 
 #include <string>
 
+#include "src/sim/run_directory.hpp"
 #include "src/sim/simulation.hpp"
 
 namespace boresight::sim {
-
-struct Provenance {
-    std::string modelFile, modelSha256, controlFile, controlSha256;
-    std::string version, gitCommit, startedUtc, host;
-};
 
 Provenance collectProvenance(const CaseSpec& c);
 
@@ -26,9 +23,6 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r);
 
 /// Write timeseries.h5 (atomically) to `path`.
 void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult& r);
-
-/// Files a run writes into its directory.
-const std::vector<std::string>& runDirectoryFiles();
 
 /// Check that `dir` may receive a run: it does not exist, is an empty folder,
 /// or is a run directory (holds summary.json or case.resolved.yaml).
@@ -41,11 +35,5 @@ void checkRunDirectory(const std::string& dir, const std::string& option = "--ou
 /// a run does not write (an animation rendered into it, notes) are moved into
 /// the new one. Returns the directory.
 std::string writeRunDirectory(const std::string& dir, const CaseSpec& c, const RunResult& r, const Provenance& p);
-
-/// Export the recorded signals of a run (timeseries.h5) to CSV text.
-std::string timeseriesToCsv(const std::string& h5path);
-
-/// Read a recorded channel back (tests, renderer).
-std::vector<double> readChannel(const std::string& h5path, const std::string& name);
 
 }  // namespace boresight::sim

@@ -17,7 +17,7 @@
 #include "src/common/units.hpp"
 #include "src/model/builder.hpp"
 #include "src/sim/case_spec.hpp"
-#include "src/sim/frames_reader.hpp"
+#include "src/sim/run_directory.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/sim/run_output.hpp"
 #include "support/test_util.hpp"
