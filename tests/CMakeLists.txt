@@ -29,7 +29,7 @@ function(boresight_module_tests module)
     PROPERTIES LABELS ${module})
 endfunction()
 
-foreach(module common model linear sim pointing scan campaign controllers wind viz cli)
+foreach(module common model lti linear sim pointing scan campaign controllers wind viz cli)
   boresight_module_tests(${module})
 endforeach()
 # tests/sim/test_step_allocations.cpp attributes heap allocations to their

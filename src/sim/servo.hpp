@@ -68,7 +68,7 @@ struct RunSetup {
     wind::AeroInput aero;                         // aero.wind null: no wind
 
     /// Split a transport delay into d + f control periods (same rounding as
-    /// linear::discretizeZoh).
+    /// lti::discretizeZoh).
     void setDelays(const std::array<double, 2>& delaysS);
 };
 
