@@ -28,6 +28,25 @@ int axisDof(const BuiltSystem& sys, const SimTK::State& s, const DriveInfo& d) {
     return sys.matter.getMobilizedBody(d.load).getFirstUIndex(s);
 }
 
+Eigen::VectorXd driveTorqueForce(const BuiltSystem& sys, const SimTK::State& s, const DriveInfo& d) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(s.getNU());
+    f(motorDof(sys, s, d)) = 1.0 / d.spec.gearRatio;
+    return f;
+}
+
+Eigen::RowVectorXd encoderRow(const BuiltSystem& sys, const SimTK::State& s, const DriveInfo& d) {
+    Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(s.getNU());
+    if (d.spec.encoderSide == model::EncoderSide::Load) r(axisDof(sys, s, d)) = 1.0;
+    else r(motorDof(sys, s, d)) = 1.0 / d.spec.gearRatio;
+    return r;
+}
+
+Eigen::RowVectorXd motorRateRow(const BuiltSystem& sys, const SimTK::State& s, const DriveInfo& d) {
+    Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(s.getNU());
+    r(motorDof(sys, s, d)) = 1.0 / d.spec.gearRatio;
+    return r;
+}
+
 std::vector<std::string> dofNames(const BuiltSystem& sys, const SimTK::State& s) {
     std::vector<std::string> names(s.getNU());
     for (const auto& b : sys.bodies) {

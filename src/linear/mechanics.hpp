@@ -66,6 +66,18 @@ SimTK::State perturbPositions(const model::BuiltSystem& sys, const SimTK::State&
 int motorDof(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
 int axisDof(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
 
+/// Generalized force (u-space) of a drive torque of 1 N m (load side) applied
+/// by the motor: 1/N on the rotor mobility (gear ratio N).
+Eigen::VectorXd driveTorqueForce(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
+
+/// Linearised encoder reading of a drive: encoder angle change (rad, load
+/// side) = row . p for a position perturbation p (motor- or load-side encoder
+/// per the drive spec).
+Eigen::RowVectorXd encoderRow(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
+
+/// Motor rate (rad/s, load side) = row . u.
+Eigen::RowVectorXd motorRateRow(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);
+
 /// Names of the mobilities of every body ("bus/rx", "az/motor", ...).
 std::vector<std::string> dofNames(const model::BuiltSystem& sys, const SimTK::State& s);
 

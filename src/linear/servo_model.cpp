@@ -30,12 +30,20 @@ double axisInertia(const model::BuiltSystem& sys, const SimTK::State& s0, const 
     return 2.0 * sys.matter.calcKineticEnergy(s);
 }
 
-Eigen::VectorXd generalizedForceOfTorque(const model::BuiltSystem& sys, const SimTK::State& s0,
+Eigen::VectorXd generalizedForceOfTorque(const model::BuiltSystem& sys, const SimTK::State& s,
                                          SimTK::MobilizedBodyIndex body, const SimTK::Vec3& torque_G) {
+    return generalizedForceOfStationLoad(sys, s, body, SimTK::Vec3(0), SimTK::Vec3(0), torque_G);
+}
+
+Eigen::VectorXd generalizedForceOfStationLoad(const model::BuiltSystem& sys, const SimTK::State& s0,
+                                              SimTK::MobilizedBodyIndex body, const SimTK::Vec3& p_BS,
+                                              const SimTK::Vec3& force_G, const SimTK::Vec3& moment_G) {
     SimTK::State s = s0;
     sys.system.realize(s, SimTK::Stage::Position);
     SimTK::Vector_<SimTK::SpatialVec> F(sys.matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    F[body] = SimTK::SpatialVec(torque_G, SimTK::Vec3(0));
+    // Simbody body forces act at the body origin: shift the station force there.
+    const SimTK::Vec3 r_G = sys.matter.getMobilizedBody(body).getBodyRotation(s) * p_BS;
+    F[body] = SimTK::SpatialVec(moment_G + SimTK::cross(r_G, force_G), force_G);
     SimTK::Vector f;
     sys.matter.multiplyBySystemJacobianTranspose(s, F, f);
     Eigen::VectorXd out(f.size());
@@ -70,9 +78,7 @@ StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, cons
     p.A.block(n, n, n, n) = -Minv * mech.D;
     int lag = 2 * n;
     for (int k = 0; k < 2; ++k) {
-        Eigen::VectorXd f = Eigen::VectorXd::Zero(n);  // generalized force per N m of drive torque
-        f(motorDof(sys, eq.state, *drives[k])) = 1.0 / drives[k]->spec.gearRatio;
-        const Eigen::VectorXd acc = Minv * f;
+        const Eigen::VectorXd acc = Minv * driveTorqueForce(sys, eq.state, *drives[k]);
         if (axes[k]->lagS > 0) {
             // tau' = (u - tau) / T_lag; the structure sees tau.
             p.A.block(n, lag, n, 1) = acc;
@@ -87,11 +93,8 @@ StateSpace plantModel(const model::BuiltSystem& sys, const Equilibrium& eq, cons
     p.C = MatrixXd::Zero(outs, N);
     p.D = MatrixXd::Zero(outs, nIn);
     for (int k = 0; k < 2; ++k) {
-        const auto& d = *drives[k];
-        const int axisDofIx = axisDof(sys, eq.state, d), motorDofIx = motorDof(sys, eq.state, d);
-        if (d.spec.encoderSide == model::EncoderSide::Load) p.C(2 * k, axisDofIx) = 1.0;
-        else p.C(2 * k, motorDofIx) = 1.0 / d.spec.gearRatio;
-        p.C(2 * k + 1, n + motorDofIx) = 1.0 / d.spec.gearRatio;
+        p.C.block(2 * k, 0, 1, n) = encoderRow(sys, eq.state, *drives[k]);
+        p.C.block(2 * k + 1, n, 1, n) = motorRateRow(sys, eq.state, *drives[k]);
     }
     for (std::size_t i = 0; i < extra.size(); ++i) {
         if (extra[i].row.size() != n) throw std::invalid_argument("position output '" + extra[i].name + "' has wrong size");

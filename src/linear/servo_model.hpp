@@ -53,6 +53,13 @@ struct PlantExtras {
 Eigen::VectorXd generalizedForceOfTorque(const model::BuiltSystem& sys, const SimTK::State& s,
                                          SimTK::MobilizedBodyIndex body, const SimTK::Vec3& torque_G);
 
+/// Generalized forces (u-space) of a force (site frame, N) applied at the
+/// station S (body frame, m) of a body plus a moment (site frame, N m), at a
+/// state: J^T F with the system Jacobian at that state.
+Eigen::VectorXd generalizedForceOfStationLoad(const model::BuiltSystem& sys, const SimTK::State& s,
+                                              SimTK::MobilizedBodyIndex body, const SimTK::Vec3& p_BS,
+                                              const SimTK::Vec3& force_G, const SimTK::Vec3& moment_G);
+
 /// Everything that does not depend on the controller gains: the equilibrium,
 /// the linearised structure, the continuous plant and its discretisation with
 /// the drive stages (sample period, lags and delays of the control file).

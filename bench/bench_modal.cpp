@@ -1,0 +1,144 @@
+// Benchmark of the modal fast path (src/linear/modal_plant, discrete_modal)
+// on the reference model. Measures, never asserts:
+//
+//  1. The one-off cost: static equilibrium + finite-difference linearisation
+//     + linearised optics (linearizePlant), the modal reduction
+//     (reduceModal) and the per-mode discretisation (discretizeModal).
+//  2. The stepper alone (no controller, no wind model, no recording): wall
+//     time per simulated second at the controller rate of the model's
+//     control file, with inputs precomputed (both drive torques and every
+//     wind-load station of the model's bs:aero elements, 6 inputs each).
+//  3. What the reduction keeps and drops: modes, truncated modes, the
+//     damping coupling left out (diagonal modal damping).
+//
+// Usage (from the repository root): build/bench/bench_modal [--model FILE]
+//        [--control FILE] [--elevation-deg EL] [--cutoff-hz F] [--sim-s S]
+//        [--repeat R]
+// The stepping is repeated R times (default 3) and the fastest is reported.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "controllers/control_config.hpp"
+#include "src/common/units.hpp"
+#include "src/linear/discrete_modal.hpp"
+#include "src/linear/modal_plant.hpp"
+#include "src/model/builder.hpp"
+#include "src/model/parser.hpp"
+
+#include "bench/machine.hpp"
+
+using namespace boresight;
+
+namespace {
+
+using bench::cpuModel;
+using bench::loadAverage;
+using bench::seconds;
+
+/// Wind-load stations: the reference point of every link aero element, and
+/// every node of every member (beam) element.
+std::vector<linear::StationLoad> windStations(const model::BuiltSystem& sys) {
+    std::vector<linear::StationLoad> loads;
+    for (const model::AeroSpec& a : sys.spec().aero) {
+        if (!a.beam.empty()) {
+            for (const auto& layout : sys.beams)
+                if (layout.beam == a.beam)
+                    for (std::size_t k = 0; k < layout.nodes.size(); ++k)
+                        loads.push_back({a.beam + "/node" + std::to_string(k), layout.nodes[k].body,
+                                         layout.nodes[k].station});
+        } else if (!a.link.empty()) {
+            loads.push_back({a.link + "/aero", sys.linkBodies.at(a.link), a.X_LA.p()});
+        }
+    }
+    return loads;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Benchmark of the modal fast path"};
+    std::string modelPath = std::string(BORESIGHT_SOURCE_DIR) + "/models/atlast50/atlast50.urdf";
+    std::string controlPath = std::string(BORESIGHT_SOURCE_DIR) + "/models/atlast50/control.yaml";
+    double elevationDeg = 20, cutoffHz = 40, simS = 1000;
+    int repeat = 3;
+    app.add_option("--model", modelPath, "model file");
+    app.add_option("--control", controlPath, "control file (sample rate)");
+    app.add_option("--elevation-deg", elevationDeg, "pose elevation");
+    app.add_option("--cutoff-hz", cutoffHz, "modal cut-off");
+    app.add_option("--sim-s", simS, "simulated seconds per stepping run");
+    app.add_option("--repeat", repeat, "stepping runs (fastest reported)");
+    CLI11_PARSE(app, argc, argv);
+
+    std::printf("machine: %s, load average %s\n", cpuModel().c_str(), loadAverage().c_str());
+    std::printf("model: %s, EL %.1f deg, cut-off %.1f Hz\n", modelPath.c_str(), elevationDeg, cutoffHz);
+    const control::ControlConfig control = control::loadControlConfig(controlPath);
+    const double T = control.samplePeriod();
+
+    auto t0 = std::chrono::steady_clock::now();
+    const model::ModelSpec spec = model::loadModelSpec(modelPath);
+    auto sys = model::buildSystem(spec);
+    const double buildS = seconds(t0);
+
+    linear::PlantRequest request;
+    request.pose = {0.0, units::degToRad(elevationDeg)};
+    request.loads = windStations(*sys);
+    t0 = std::chrono::steady_clock::now();
+    const linear::LinearPlant lp = linear::linearizePlant(*sys, request);
+    const double linearizeS = seconds(t0);
+    linear::ModalReductionOptions opt;
+    opt.cutoffHz = cutoffHz;
+    t0 = std::chrono::steady_clock::now();
+    const linear::ModalPlant modal = linear::reduceModal(lp.plant, opt);
+    const double reduceS = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    const linear::DiscreteModalModel discrete = linear::discretizeModal(modal, T);
+    const double discretizeS = seconds(t0);
+
+    int rigid = 0;
+    for (bool r : modal.rigidBody) rigid += r;
+    std::printf("plant: %d dofs, %d inputs (%zu wind stations), %d outputs\n", lp.plant.dofs(),
+                lp.plant.numInputs(), request.loads.size(), lp.plant.numOutputs());
+    std::printf("modes: %d kept (%d rigid-body), %d truncated; highest mode %.1f Hz\n", modal.numModes(), rigid,
+                modal.truncatedModes, modal.allFrequenciesHz(modal.allFrequenciesHz.size() - 1));
+    std::printf("kept frequencies (Hz):");
+    for (int i = 0; i < modal.numModes(); ++i) std::printf(" %.3g", modal.allFrequenciesHz(i));
+    std::printf("\n");
+    std::printf("dropped damping coupling: max |d_ij|/sqrt(d_ii d_jj) = %.3g, max eigenvalue shift %.3g; "
+                "stiffness asymmetry %.2g\n",
+                modal.maxDampingCoupling, modal.maxEigenvalueShift, modal.stiffnessAsymmetry);
+    std::printf("one-off: build %.3f s, linearise %.3f s, reduce %.3f s, discretise %.4f s\n", buildS, linearizeS,
+                reduceS, discretizeS);
+
+    // Inputs precomputed for one simulated second, cycled.
+    const int perSecond = static_cast<int>(std::lround(1.0 / T));
+    std::vector<Eigen::VectorXd> inputs;
+    for (int k = 0; k < perSecond; ++k) {
+        Eigen::VectorXd u(discrete.numInputs());
+        for (int j = 0; j < u.size(); ++j) u(j) = std::sin(0.013 * k * (j + 1)) * (j < 2 ? 1e3 : 1e2);
+        inputs.push_back(u);
+    }
+    const long steps = static_cast<long>(std::lround(simS / T));
+    double best = std::numeric_limits<double>::infinity(), checksum = 0;
+    for (int r = 0; r < repeat; ++r) {
+        linear::ModalStepper stepper(discrete);
+        t0 = std::chrono::steady_clock::now();
+        for (long k = 0; k < steps; ++k) checksum += stepper.step(inputs[k % perSecond])(0);
+        best = std::min(best, seconds(t0));
+    }
+    const double perSimS = best / simS;
+    std::printf("stepper: %.0f Hz, %ld steps in %.4f s: %.3g s wall per simulated s (%.3g us per step), "
+                "real-time factor %.0f (checksum %.6g)\n",
+                1.0 / T, steps, best, perSimS, 1e6 * best / steps, 1.0 / perSimS, checksum);
+    std::printf("command: build/bench/bench_modal --model %s --control %s --elevation-deg %g --cutoff-hz %g "
+                "--sim-s %g --repeat %d\n",
+                modelPath.c_str(), controlPath.c_str(), elevationDeg, cutoffHz, simS, repeat);
+    return 0;
+}
