@@ -16,6 +16,7 @@
 //        [--repeat R]
 // The stepping is repeated R times (default 3) and the fastest is reported.
 #include <CLI/CLI.hpp>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -59,6 +60,13 @@ std::vector<linear::StationLoad> windStations(const model::BuiltSystem& sys) {
         }
     }
     return loads;
+}
+
+/// CPU seconds of this process (less sensitive than wall time to a shared machine).
+double cpuSeconds() {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 }  // namespace
@@ -126,17 +134,21 @@ int main(int argc, char** argv) {
         inputs.push_back(u);
     }
     const long steps = static_cast<long>(std::lround(simS / T));
-    double best = std::numeric_limits<double>::infinity(), checksum = 0;
+    double best = std::numeric_limits<double>::infinity(), bestCpu = best, checksum = 0;
     for (int r = 0; r < repeat; ++r) {
         linear::ModalStepper stepper(discrete);
         t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuSeconds();
         for (long k = 0; k < steps; ++k) checksum += stepper.step(inputs[k % perSecond])(0);
+        bestCpu = std::min(bestCpu, cpuSeconds() - c0);
         best = std::min(best, seconds(t0));
     }
     const double perSimS = best / simS;
     std::printf("stepper: %.0f Hz, %ld steps in %.4f s: %.3g s wall per simulated s (%.3g us per step), "
                 "real-time factor %.0f (checksum %.6g)\n",
                 1.0 / T, steps, best, perSimS, 1e6 * best / steps, 1.0 / perSimS, checksum);
+    std::printf("stepper CPU time: %.4f s (%.3g us per step), real-time factor on CPU time %.0f\n", bestCpu,
+                1e6 * bestCpu / steps, simS / bestCpu);
     std::printf("command: build/bench/bench_modal --model %s --control %s --elevation-deg %g --cutoff-hz %g "
                 "--sim-s %g --repeat %d\n",
                 modelPath.c_str(), controlPath.c_str(), elevationDeg, cutoffHz, simS, repeat);
