@@ -61,6 +61,8 @@ public:
     const Eigen::VectorXd& getOutputs() const { return y_; }
     /// Modal state (eta_1, eta_1', eta_2, ...).
     const Eigen::VectorXd& getState() const { return x_; }
+    /// Set the modal state (size 2 numModes); the outputs become Cx x (no
+    /// input held yet).
     void setState(const Eigen::VectorXd& x);
     /// Position perturbation p (u-space, nu) of the whole structure after the
     /// last step: Phi eta + residualPositions u (allocates p if needed).
