@@ -6,14 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/yaml_json.hpp"
 #include "controllers/control_config.hpp"
 #include "src/model/parser.hpp"
 #include "src/scan/scan_spec.hpp"
+#include "src/sim/case_keys.hpp"
 #include "src/sim/scan_case.hpp"
 #include "wind/wind_case.hpp"
 
@@ -26,61 +27,7 @@ constexpr std::size_t kMaxAxisValues = 100000;
 constexpr std::size_t kMaxCases = 1000000;
 constexpr std::size_t kMaxNameLength = 120;
 
-// --- scalars, canonical JSON, emission -------------------------------------------
-
-bool looksNumeric(const std::string& s) {
-    static const std::regex number(R"(^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$)");
-    return std::regex_match(s, number);
-}
-
-nlohmann::json canonicalNumber(double v) {
-    if (v == 0) return 0;  // also -0
-    if (std::floor(v) == v && std::fabs(v) < 1e15) return static_cast<long long>(v);
-    return v;
-}
-
-nlohmann::json canonicalScalar(const YAML::Node& n) {
-    const std::string& s = n.Scalar();
-    if (n.Tag() == "!") return s;  // quoted: always text
-    if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
-    std::string lower = s;
-    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-    if (lower == "true" || lower == "yes" || lower == "on") return true;
-    if (lower == "false" || lower == "no" || lower == "off") return false;
-    if (looksNumeric(s)) return canonicalNumber(std::strtod(s.c_str(), nullptr));
-    return s;
-}
-
-void emitNode(YAML::Emitter& e, const YAML::Node& n) {
-    switch (n.Type()) {
-        case YAML::NodeType::Map:
-            e << YAML::BeginMap;
-            for (const auto& kv : n) {
-                e << YAML::Key << kv.first.Scalar() << YAML::Value;
-                emitNode(e, kv.second);
-            }
-            e << YAML::EndMap;
-            break;
-        case YAML::NodeType::Sequence:
-            e << YAML::BeginSeq;
-            for (const auto& v : n) emitNode(e, v);
-            e << YAML::EndSeq;
-            break;
-        case YAML::NodeType::Scalar:
-            if (n.Tag() == "!") e << YAML::DoubleQuoted << n.Scalar();
-            else e << n.Scalar();
-            break;
-        default:
-            e << YAML::Null;
-    }
-}
-
-std::string emitYaml(const YAML::Node& n) {
-    YAML::Emitter e;
-    e.SetIndent(2);
-    emitNode(e, n);
-    return std::string(e.c_str()) + "\n";
-}
+// --- names and paths ---------------------------------------------------------------
 
 /// A number formatted the way it appears in labels and generated YAML.
 std::string formatNumber(double v) {
@@ -132,15 +79,14 @@ std::string joinList(const std::vector<std::string>& v) {
 
 // --- case key paths ------------------------------------------------------------
 
-const std::vector<std::string> kTopKeys = {"model",  "control", "type",       "duration_s", "settling_s", "seed",
-                                           "pose",   "output",  "integrator", "excitation", "wind",       "scan"};
-const std::map<std::string, std::vector<std::string>> kSectionKeys = {
-    {"pose", {"azimuth_deg", "elevation_deg"}},
-    {"output", {"rate_hz", "frames_hz"}},
-    {"integrator", {"method", "accuracy", "max_step_s"}},
-};
-const std::vector<std::string> kExcitationKeys = {"type",   "axis", "amplitude_arcsec", "frequency_hz",
-                                                  "start_s", "time_s", "link",            "torque_nm"};
+/// Case keys a sweep axis may set: the case-key schema (src/sim/case_keys.hpp)
+/// without `name` and `overrides`, which have their own mechanisms.
+std::vector<std::string> sweepCaseKeys() {
+    std::vector<std::string> out;
+    for (const std::string& k : sim::caseKeyNames())
+        if (k != "name" && k != "overrides") out.push_back(k);
+    return out;
+}
 
 /// Throws (at `where`) unless `path` addresses a case key the runner knows.
 /// wind.* and scan.* are open: their keys belong to the wind and scan
@@ -155,24 +101,26 @@ void checkCasePath(const std::string& path, const YamlNode& where) {
     if (top == "overrides")
         where.fail("model overrides are varied by an override axis: NAME: {override: \"ELEMENT[NAME]/...@ATTR={value}\", "
                    "values: [...]} or NAME: {overrides: [[...], [...]]}");
-    if (std::find(kTopKeys.begin(), kTopKeys.end(), top) == kTopKeys.end())
-        where.fail("unknown case key '" + top + "' in '" + path + "' (case keys: " + joinList(kTopKeys) + ")");
-    if (top == "wind" || top == "scan") return;
-    auto sec = kSectionKeys.find(top);
-    if (sec != kSectionKeys.end()) {
-        if (s.size() > 2) where.fail("'" + path + "': '" + top + "." + s[1] + "' is a value, not a mapping");
-        if (s.size() == 2 && std::find(sec->second.begin(), sec->second.end(), s[1]) == sec->second.end())
-            where.fail("unknown key '" + s[1] + "' in '" + path + "' (keys of '" + top + "': " + joinList(sec->second) +
-                       ")");
-        return;
-    }
-    if (top == "excitation") {
-        if (s.size() >= 2 && !isIndex(s[1]))
-            where.fail("'" + path + "': excitation entries are addressed by index, e.g. excitation.0.amplitude_arcsec");
-        if (s.size() == 3 && std::find(kExcitationKeys.begin(), kExcitationKeys.end(), s[2]) == kExcitationKeys.end())
-            where.fail("unknown excitation key '" + s[2] + "' in '" + path + "' (" + joinList(kExcitationKeys) + ")");
-        if (s.size() > 3) where.fail("'" + path + "' is too deep for an excitation entry");
-        return;
+    const sim::CaseKey* key = sim::findCaseKey(top);
+    if (!key) where.fail("unknown case key '" + top + "' in '" + path + "' (case keys: " + joinList(sweepCaseKeys()) + ")");
+    switch (key->kind) {
+        case sim::CaseKeyKind::Open: return;
+        case sim::CaseKeyKind::Section:
+            if (s.size() > 2) where.fail("'" + path + "': '" + top + "." + s[1] + "' is a value, not a mapping");
+            if (s.size() == 2 && std::find(key->keys.begin(), key->keys.end(), s[1]) == key->keys.end())
+                where.fail("unknown key '" + s[1] + "' in '" + path + "' (keys of '" + top + "': " + joinList(key->keys) +
+                           ")");
+            return;
+        case sim::CaseKeyKind::Entries: {
+            const std::vector<std::string> entryKeys = sim::allExcitationKeys();
+            if (s.size() >= 2 && !isIndex(s[1]))
+                where.fail("'" + path + "': excitation entries are addressed by index, e.g. excitation.0.amplitude_arcsec");
+            if (s.size() == 3 && std::find(entryKeys.begin(), entryKeys.end(), s[2]) == entryKeys.end())
+                where.fail("unknown excitation key '" + s[2] + "' in '" + path + "' (" + joinList(entryKeys) + ")");
+            if (s.size() > 3) where.fail("'" + path + "' is too deep for an excitation entry");
+            return;
+        }
+        case sim::CaseKeyKind::Value: break;
     }
     if (s.size() > 1) where.fail("'" + path + "': '" + top + "' is a value, not a mapping");
 }
@@ -746,24 +694,6 @@ void expandGroup(const Group& g, Sweep& sw, std::map<std::string, std::string>& 
 }
 
 }  // namespace
-
-nlohmann::json canonicalJson(const YAML::Node& node) {
-    if (!node) return nullptr;
-    switch (node.Type()) {
-        case YAML::NodeType::Map: {
-            nlohmann::json o = nlohmann::json::object();
-            for (const auto& kv : node) o[kv.first.Scalar()] = canonicalJson(kv.second);
-            return o;
-        }
-        case YAML::NodeType::Sequence: {
-            nlohmann::json a = nlohmann::json::array();
-            for (const auto& v : node) a.push_back(canonicalJson(v));
-            return a;
-        }
-        case YAML::NodeType::Scalar: return canonicalScalar(node);
-        default: return nullptr;
-    }
-}
 
 std::string caseId(const nlohmann::json& caseJson, const std::string& dir) {
     std::map<std::string, std::string> cache;

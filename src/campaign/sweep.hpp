@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "src/common/yaml_json.hpp"  // canonicalJson
 #include "src/common/yaml_util.hpp"
 #include "src/sim/case_spec.hpp"
 
@@ -65,12 +66,6 @@ sim::CaseSpec parseCaseText(const std::string& caseYaml, const std::string& labe
 
 /// `<sweep file>#<id>`: the label under which a case's YAML is parsed.
 std::string caseLabel(const Sweep& sweep, const SweepCase& c);
-
-/// Canonical JSON of a YAML node: mappings become objects (keys sorted),
-/// plain scalars that read as numbers become numbers (integral values as
-/// integers, so 20 and 20.0 are the same), true/false/yes/no/on/off become
-/// booleans, null/~ become null, quoted scalars stay strings.
-nlohmann::json canonicalJson(const YAML::Node& node);
 
 /// Stable id of a case: the first 12 hex digits of the SHA-256 of the
 /// canonical JSON of the case without its name, with `model` and `control`
