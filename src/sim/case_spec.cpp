@@ -7,6 +7,7 @@
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "src/sim/case_keys.hpp"
 
 namespace fs = std::filesystem;
 
@@ -25,18 +26,18 @@ Excitation parseExcitation(const YamlNode& n) {
     Excitation e;
     const std::string type = n.getString("type");
     if (type == "command_sine") {
-        n.rejectUnknownKeys({"type", "axis", "amplitude_arcsec", "frequency_hz", "start_s"});
+        n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::CommandSine;
         e.amplitude = units::arcsecToRad(n.getDouble("amplitude_arcsec"));
         e.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kInf);
         e.timeS = n.getDoubleIn("start_s", 0.0, 0.0, kInf);
     } else if (type == "command_step") {
-        n.rejectUnknownKeys({"type", "axis", "amplitude_arcsec", "time_s"});
+        n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::CommandStep;
         e.amplitude = units::arcsecToRad(n.getDouble("amplitude_arcsec"));
         e.timeS = n.getDoubleIn("time_s", 0.0, kInf);
     } else if (type == "torque_step") {
-        n.rejectUnknownKeys({"type", "link", "axis", "torque_nm", "time_s"});
+        n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::TorqueStep;
         e.link = n.getString("link");
         std::vector<double> a = n.at("axis").asDoubleList();
@@ -67,8 +68,7 @@ const char* caseTypeName(CaseType t) {
 }
 
 CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
-    root.rejectUnknownKeys({"name", "model", "control", "overrides", "type", "pose", "duration_s", "settling_s",
-                            "output", "integrator", "seed", "excitation", "wind", "scan"});
+    root.rejectUnknownKeys(caseKeyNames());
     CaseSpec c;
     c.file = root.file();
     c.name = root.getString("name", fs::path(c.file).stem().string());
@@ -94,7 +94,7 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
     else root.at("type").fail("type must be tracking, scan or both, got '" + type + "'");
 
     const YamlNode pose = root.at("pose");
-    pose.rejectUnknownKeys({"azimuth_deg", "elevation_deg"});
+    pose.rejectUnknownKeys(caseSectionKeys("pose"));
     c.azimuth = units::degToRad(pose.getDouble("azimuth_deg", 0.0));
     c.elevation = units::degToRad(pose.getDoubleIn("elevation_deg", -90.0, 90.0));
     const bool scanType = c.type == CaseType::Scan || c.type == CaseType::Both;
@@ -105,12 +105,12 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
         root.at("settling_s").fail("the settling window must be shorter than duration_s, or no time is left for the "
                                    "statistics");
     if (auto out = root.find("output")) {
-        out->rejectUnknownKeys({"rate_hz", "frames_hz"});
+        out->rejectUnknownKeys(caseSectionKeys("output"));
         c.output.rateHz = out->getDoubleIn("rate_hz", 0.0, 0.0, 1e6);
         c.output.framesHz = out->getDoubleIn("frames_hz", 25.0, 0.0, 1e4);
     }
     if (auto in = root.find("integrator")) {
-        in->rejectUnknownKeys({"method", "accuracy", "max_step_s"});
+        in->rejectUnknownKeys(caseSectionKeys("integrator"));
         c.integrator.method = in->getString("method", c.integrator.method);
         static const std::vector<std::string> methods = {"rk3", "rk-merson", "rk-feldberg", "semi-explicit-euler2",
                                                          "verlet", "cpodes"};

@@ -12,6 +12,7 @@
 #include "src/campaign/sweep.hpp"
 #include "src/campaign/table.hpp"
 #include "src/model/parser.hpp"
+#include "src/sim/case_keys.hpp"
 #include "src/sim/scan_case.hpp"
 #include "src/common/error.hpp"
 #include "support/test_util.hpp"
@@ -287,6 +288,42 @@ TEST(SweepErrors, BadFilesNameFileKeyAndLine) {
         EXPECT_NE(msg.find(c.expect1), std::string::npos) << "expected '" << c.expect1 << "' in: " << msg << "\n" << c.text;
         EXPECT_NE(msg.find(c.expect2), std::string::npos) << "expected '" << c.expect2 << "' in: " << msg;
     }
+}
+
+TEST(SweepErrors, CaseKeysComeFromTheOneSchema) {
+    // Every key of the case-key schema that a sweep may set is accepted as an
+    // axis path (the sweep check) and by the case parser (the same schema);
+    // a key outside it is refused by both.
+    for (const sim::CaseKey& k : sim::caseKeys()) {
+        if (k.name == "name" || k.name == "overrides") continue;  // their own mechanisms (messages tested above)
+        std::vector<std::string> paths;
+        if (k.kind == sim::CaseKeyKind::Section)
+            for (const std::string& child : k.keys) paths.push_back(k.name + "." + child);
+        else if (k.kind == sim::CaseKeyKind::Open) paths.push_back(k.name + ".anything");
+        else if (k.kind == sim::CaseKeyKind::Entries)
+            for (const std::string& child : sim::allExcitationKeys()) paths.push_back(k.name + ".0." + child);
+        else paths.push_back(k.name);
+        for (const std::string& path : paths) {
+            const std::string msg = errorOf(sweepText("axes:\n  " + path + ": [1]\n"));
+            EXPECT_EQ(msg.find("unknown"), std::string::npos) << path << ": " << msg;
+        }
+    }
+    EXPECT_NE(errorOf(sweepText("axes:\n  pose.tilt_deg: [1]\n")).find("unknown key 'tilt_deg'"), std::string::npos);
+    const YamlNode bad = YamlNode::loadString("model: " + kModel + "\npose: {tilt_deg: 1}\nduration_s: 1\n", "c.yaml");
+    try {
+        sim::parseCase(bad, "");
+        ADD_FAILURE() << "the case parser accepted pose.tilt_deg";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown key 'tilt_deg' (allowed: azimuth_deg, elevation_deg)"),
+                  std::string::npos)
+            << e.what();
+    }
+    // The excitation keys of one type are a subset of the union the sweep accepts.
+    for (const sim::ExcitationKeys& e : sim::excitationKeys())
+        for (const std::string& k : e.keys) {
+            const std::vector<std::string> all = sim::allExcitationKeys();
+            EXPECT_NE(std::find(all.begin(), all.end(), k), all.end()) << e.type << "." << k;
+        }
 }
 
 TEST(SweepErrors, InvalidParametersAreFoundCaseByCase) {
