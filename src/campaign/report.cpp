@@ -21,6 +21,7 @@
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/loop_analysis.hpp"
+#include "src/linear/loop_report.hpp"
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
 #include "viz/plot.hpp"
@@ -237,29 +238,26 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
         "override set of the campaign's cases.";
     const bool several = structs.size() > 1;
     if (several) t.header.push_back("structure");
-    for (const char* h : {"axis", "EL [deg]", "phase margin [deg]", "gain margin [dB]", "bandwidth [Hz]", "crossover [Hz]"})
-        t.header.push_back(h);
+    for (const char* h : {"axis", "EL [deg]"}) t.header.push_back(h);
+    for (const linear::MarginMetric& m : linear::marginMetrics()) t.header.push_back(m.name + " [" + m.unit + "]");
     for (const std::string& k : order) {
         Structure& s = structs[k];
         try {
             const model::ModelSpec spec = model::loadModel(s.modelPath, s.overrides, "case overrides");
             const control::ControlConfig control = control::loadControlConfig(s.controlPath);
             auto sys = model::buildSystem(spec);
-            for (double el : distinctSorted(s.elevations, kElevationTolDeg)) {
-                linear::ServoPlant plant =
-                    linear::buildServoPlant(*sys, control, {units::degToRad(s.azimuthDeg), units::degToRad(el)});
+            linear::LoopAnalysisOptions lo;
+            lo.points = 10;
+            const linear::MarginsTable margins = linear::calcMarginsTable(
+                *sys, control, distinctSorted(s.elevations, kElevationTolDeg), s.azimuthDeg, lo);
+            for (std::size_t i = 0; i < margins.elevationsDeg.size(); ++i) {
                 for (const char* axis : {"az", "el"}) {
-                    linear::LoopAnalysisOptions lo;
-                    lo.points = 10;
-                    const linear::LoopAnalysis a = linear::analyzeAxisLoop(*sys, plant, control, axis, lo);
                     std::vector<Cell> row;
                     if (several) row.push_back(textCell(s.label));
                     row.push_back(textCell(std::string(axis) == "az" ? "AZ" : "EL"));
-                    row.push_back(numberCell(el, 1));
-                    row.push_back(numberCell(a.margins.phaseMarginDeg, 1));
-                    row.push_back(numberCell(a.margins.gainMarginDb, 1));
-                    row.push_back(numberCell(a.bandwidthHz, 2));
-                    row.push_back(numberCell(a.margins.gainCrossoverHz, 2));
+                    row.push_back(numberCell(margins.elevationsDeg[i], 1));
+                    for (const linear::MarginMetric& m : linear::marginMetrics())
+                        row.push_back(numberCell(m.get(margins.at(axis, i)), m.decimals));
                     t.rows.push_back(row);
                 }
             }
@@ -657,11 +655,11 @@ std::vector<BudgetPoint> parseBudget(const std::string& text, const std::string&
                 throw std::invalid_argument(item);
             out.push_back(p);
         } catch (const std::exception&) {
-            throw InputError(option, "", "expected SPEED:ALLOCATION pairs with positive numbers, e.g. "
+            throw InputError("", option, "expected SPEED:ALLOCATION pairs with positive numbers, e.g. "
                                          "3.5:0.30,9:2.0,15:5.5 (m/s : arcsec); got '" + item + "'");
         }
     }
-    if (out.empty()) throw InputError(option, "", "no allocations given");
+    if (out.empty()) throw InputError("", option, "no allocations given");
     return out;
 }
 

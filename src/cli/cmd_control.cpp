@@ -71,47 +71,18 @@ struct MarginsArgs {
     std::vector<double> elevations = {20, 60, 90};
 };
 
-std::string fmt(double v, int digits, const char* unit) {
-    if (!std::isfinite(v)) return v > 0 ? "inf" : "n/a";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*f %s", digits, v, unit);
-    return b;
-}
-
 void runMargins(const MarginsArgs& a) {
     model::ModelSpec spec = a.ctl.model.load();
     control::ControlConfig control = a.ctl.load();
     auto sys = model::buildSystem(spec);
+    linear::LoopAnalysisOptions lo;
+    lo.points = 10;
+    const linear::MarginsTable t = linear::calcMarginsTable(*sys, control, a.elevations, 0.0, lo);
+    std::cout << linear::marginsMarkdown(t, linear::MarginsLayout::UnitsInCells);
     nlohmann::json all = nlohmann::json::array();
-    std::map<std::pair<std::string, double>, linear::LoopAnalysis> res;
-    for (double el : a.elevations) {
-        linear::ServoPlant plant = linear::buildServoPlant(*sys, control, {0.0, units::degToRad(el)});
-        for (const char* axis : {"az", "el"}) {
-            linear::LoopAnalysisOptions lo;
-            lo.points = 10;
-            res[{axis, el}] = linear::analyzeAxisLoop(*sys, plant, control, axis, lo);
-        }
-    }
-    std::ostringstream md;
-    md << "| metric |";
     for (const char* axis : {"az", "el"})
-        for (double el : a.elevations) md << " " << (std::string(axis) == "az" ? "AZ" : "EL") << " @EL" << el << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < 2 * a.elevations.size(); ++i) md << "---|";
-    md << "\n";
-    auto row = [&](const char* name, auto get) {
-        md << "| " << name << " |";
-        for (const char* axis : {"az", "el"})
-            for (double el : a.elevations) md << " " << get(res.at({axis, el})) << " |";
-        md << "\n";
-    };
-    row("phase margin", [](const linear::LoopAnalysis& x) { return fmt(x.margins.phaseMarginDeg, 1, "deg"); });
-    row("gain margin", [](const linear::LoopAnalysis& x) { return fmt(x.margins.gainMarginDb, 1, "dB"); });
-    row("position-loop bandwidth", [](const linear::LoopAnalysis& x) { return fmt(x.bandwidthHz, 2, "Hz"); });
-    row("crossover", [](const linear::LoopAnalysis& x) { return fmt(x.margins.gainCrossoverHz, 2, "Hz"); });
-    std::cout << md.str();
-    for (const char* axis : {"az", "el"})
-        for (double el : a.elevations) all.push_back(linear::marginsJson(res.at({axis, el}), el));
+        for (std::size_t i = 0; i < a.elevations.size(); ++i)
+            all.push_back(linear::marginsJson(t.at(axis, i), a.elevations[i]));
     if (!a.json.empty()) writeOutput(a.json, all.dump(2) + "\n");
 }
 

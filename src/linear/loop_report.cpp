@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format.hpp"
+#include "src/common/units.hpp"
+
 namespace boresight::linear {
 
 nlohmann::json marginsJson(const LoopAnalysis& a, double elevationDeg) {
@@ -52,6 +55,62 @@ std::vector<double> unwrappedPhase(const std::vector<std::complex<double>>& h) {
         out.push_back(ph);
     }
     return out;
+}
+
+const LoopAnalysis& MarginsTable::at(const std::string& axis, std::size_t elevationIndex) const {
+    return axis == "az" ? az.at(elevationIndex) : el.at(elevationIndex);
+}
+
+MarginsTable calcMarginsTable(const model::BuiltSystem& sys, const control::ControlConfig& control,
+                              const std::vector<double>& elevationsDeg, double azimuthDeg,
+                              const LoopAnalysisOptions& opt) {
+    MarginsTable t;
+    t.elevationsDeg = elevationsDeg;
+    t.azimuthDeg = azimuthDeg;
+    for (double el : elevationsDeg) {
+        const ServoPlant plant =
+            buildServoPlant(sys, control, {units::degToRad(azimuthDeg), units::degToRad(el)});
+        t.az.push_back(analyzeAxisLoop(sys, plant, control, "az", opt));
+        t.el.push_back(analyzeAxisLoop(sys, plant, control, "el", opt));
+    }
+    return t;
+}
+
+const std::vector<MarginMetric>& marginMetrics() {
+    static const std::vector<MarginMetric> metrics = {
+        {"phase margin", "deg", 1, [](const LoopAnalysis& a) { return a.margins.phaseMarginDeg; }},
+        {"gain margin", "dB", 1, [](const LoopAnalysis& a) { return a.margins.gainMarginDb; }},
+        {"bandwidth", "Hz", 2, [](const LoopAnalysis& a) { return a.bandwidthHz; }},
+        {"crossover", "Hz", 2, [](const LoopAnalysis& a) { return a.margins.gainCrossoverHz; }},
+    };
+    return metrics;
+}
+
+std::string marginsMarkdown(const MarginsTable& t, MarginsLayout layout) {
+    const bool unitsInCells = layout == MarginsLayout::UnitsInCells;
+    std::ostringstream md;
+    md << "| metric |";
+    for (const char* axis : {"AZ", "EL"})
+        for (double el : t.elevationsDeg) md << " " << axis << " @EL" << formatGeneral(el) << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < 2 * t.elevationsDeg.size(); ++i) md << "---|";
+    md << "\n";
+    for (const MarginMetric& m : marginMetrics()) {
+        if (!unitsInCells && m.name == "crossover") continue;  // the tour's table has three rows
+        if (unitsInCells) md << "| " << (m.name == "bandwidth" ? "position-loop bandwidth" : m.name) << " |";
+        else md << "| " << m.name << " [" << m.unit << "] |";
+        for (const char* axis : {"az", "el"})
+            for (std::size_t i = 0; i < t.elevationsDeg.size(); ++i) {
+                const double v = m.get(t.at(axis, i));
+                std::string cell;
+                if (!unitsInCells) cell = formatFixed(v, m.decimals, true);
+                else if (!std::isfinite(v)) cell = v > 0 ? "inf" : "n/a";
+                else cell = formatFixed(v, m.decimals) + " " + m.unit;
+                md << " " << cell << " |";
+            }
+        md << "\n";
+    }
+    return md.str();
 }
 
 }  // namespace boresight::linear
