@@ -179,10 +179,10 @@ Shard parseShard(const std::string& text, const std::string& option) {
         s.count = std::stoi(text.substr(slash + 1), &b);
         if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument(text);
     } catch (const std::exception&) {
-        throw InputError(option, "", "expected I/N (shard I of N, 1 <= I <= N), got '" + text + "'");
+        throw InputError("", option, "expected I/N (shard I of N, 1 <= I <= N), got '" + text + "'");
     }
     if (s.count < 1 || s.index < 1 || s.index > s.count)
-        throw InputError(option, "", "shard " + text + ": need 1 <= I <= N (for a 0-based job array index use $((ID+1))/N)");
+        throw InputError("", option, "shard " + text + ": need 1 <= I <= N (for a 0-based job array index use $((ID+1))/N)");
     return s;
 }
 
@@ -298,7 +298,7 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
             }
         }
     } relayGuard{o.mpi};
-    if (o.outDir.empty()) throw InputError("--out", "", "a campaign needs an output folder");
+    if (o.outDir.empty()) throw InputError("", "--out", "a campaign needs an output folder");
     const fs::path dir = fs::absolute(o.outDir).lexically_normal();
     std::error_code ec;
     fs::create_directories(dir / "runs", ec);

@@ -59,17 +59,17 @@ std::string quoted(const std::string& s) {
 /// taken modulo the period (angles: 0 and 360 are the same angle).
 void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit,
                double separation, double period = 0) {
-    if (v.empty()) throw InputError(option, "", "give at least one value");
+    if (v.empty()) throw InputError("", option, "give at least one value");
     for (std::size_t i = 0; i < v.size(); ++i) {
         const double x = v[i];
         if (!std::isfinite(x) || x < lo || x > hi)
-            throw InputError(option, "", num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
+            throw InputError("", option, num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
                                              "] " + unit);
         for (std::size_t k = 0; k < i; ++k) {
             double d = std::fabs(x - v[k]);
             if (period > 0) d = std::fmod(d, period), d = std::min(d, period - d);
             if (d < separation)
-                throw InputError(option, "",
+                throw InputError("", option,
                                  num(x) + " and " + num(v[k]) + " are " +
                                      (d == 0 ? std::string("the same value") + (period > 0 && x != v[k] ? " (modulo " + num(period) + ")" : "")
                                              : "closer than " + num(separation) + " " + unit) +
@@ -80,7 +80,7 @@ void checkList(const std::vector<double>& v, const std::string& option, double l
 
 void checkFinite(double v, const std::string& option, double lo, double hi, const char* unit) {
     if (!std::isfinite(v) || v < lo || v > hi)
-        throw InputError(option, "", num(v) + " is out of range: give a value in [" + num(lo) + ", " + num(hi) + "] " +
+        throw InputError("", option, num(v) + " is out of range: give a value in [" + num(lo) + ", " + num(hi) + "] " +
                                          unit);
 }
 
@@ -91,7 +91,7 @@ std::string absolutePath(const std::string& p, const std::string& option) {
 }
 
 std::string baseHeader(const StudyOptions& s) {
-    if (s.modelPath.empty()) throw InputError("MODEL", "", "give the model file");
+    if (s.modelPath.empty()) throw InputError("", "MODEL", "give the model file");
     std::string t = "  model: " + quoted(absolutePath(s.modelPath, "MODEL")) + "\n";
     if (!s.controlPath.empty()) t += "  control: " + quoted(absolutePath(s.controlPath, "--control")) + "\n";
     return t;
@@ -155,7 +155,7 @@ std::string ffText(int ff) { return ff < 0 ? "-" : ff ? "on" : "off"; }
 /// Run a study's sweep into OUT/campaign and report into OUT.
 StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, ReportOptions ro,
                      const std::function<void(const std::vector<CaseRow>&, ReportOptions&)>& addLead) {
-    if (s.outDir.empty()) throw InputError("--out", "", "give the output folder");
+    if (s.outDir.empty()) throw InputError("", "--out", "give the output folder");
     const fs::path out = fs::absolute(s.outDir);
     const fs::path cdir = out / "campaign";
     const std::string label = (fs::path(s.outDir) / "campaign" / "sweep.yaml").string();
@@ -239,11 +239,11 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
         used = static_cast<std::size_t>(end - item.c_str());
         while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
         if (!decimal || item.empty() || used != item.size() || !std::isfinite(x))
-            throw InputError(option, "", "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
+            throw InputError("", option, "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
         v.push_back(x);
     }
-    if (v.empty()) throw InputError(option, "", "give at least one value");
-    if (!text.empty() && text.back() == ',') throw InputError(option, "", "a value is missing after the last comma");
+    if (v.empty()) throw InputError("", option, "give at least one value");
+    if (!text.empty() && text.back() == ',') throw InputError("", option, "a value is missing after the last comma");
     return v;
 }
 
@@ -256,13 +256,13 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
         checkFinite(*w.budgetElevationDeg, "--budget-elevation", 0, 90, "deg");
         if (std::none_of(w.elevationsDeg.begin(), w.elevationsDeg.end(),
                          [&](double e) { return std::fabs(e - *w.budgetElevationDeg) <= 0.01; }))
-            throw InputError("--budget-elevation", "",
+            throw InputError("", "--budget-elevation",
                              num(*w.budgetElevationDeg) + " deg is not one of --elevations (" + prose(w.elevationsDeg) +
                                  "): the budget table needs cases there");
     }
-    if (!(w.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (!(w.durationS > 0)) throw InputError("", "--duration", "must be positive (s)");
     if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
-        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
+        throw InputError("", "--settling", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
     std::ostringstream t;
     t << "# Written by `boresight wind sweep`: wind-loaded tracking, elevation x wind speed x angle of attack.\n"
       << "campaign: wind-sweep\n"
@@ -291,9 +291,9 @@ std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o) {
     checkList(o.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
     checkFinite(o.azimuthDeg, "--azimuth", -360, 360, "deg");
     checkFinite(o.plotElevationDeg, "--plot-elevation", 0, 90, "deg");
-    if (o.durationS && !(*o.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (o.durationS && !(*o.durationS > 0)) throw InputError("", "--duration", "must be positive (s)");
     if (!(o.settlingS >= 0) || (o.durationS && o.settlingS >= *o.durationS))
-        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" +
+        throw InputError("", "--settling", "must be at least 0 and shorter than --duration (" +
                                                  num(o.durationS.value_or(0)) + " s)");
     std::ostringstream t;
     t << "# Written by `boresight scan sweep`: the Lissajous-daisy over elevation, feedforward off and on.\n"

@@ -183,7 +183,7 @@ void runCommand(const CampaignArgs& a) {
             dryRun(sw, a, o.shard);
             return;
         }
-        if (a.out.empty()) throw InputError("--out", "", "a campaign run needs an output folder (--out DIR)");
+        if (a.out.empty()) throw InputError("", "--out", "a campaign run needs an output folder (--out DIR)");
         stopped = true;  // from here on runCampaign owns the relays
         exitCode() = runCampaign(sw, o);
     } catch (...) {

@@ -149,7 +149,7 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         resolveStudyArgs(w->study);
         w->scan.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
         if (sweep->count("--duration")) {
-            if (!(w->duration > 0)) throw InputError("--duration", "", "must be a positive number of seconds");
+            if (!(w->duration > 0)) throw InputError("", "--duration", "must be a positive number of seconds");
             w->scan.durationS = w->duration;
         }
         finishStudy(campaign::runScanSweep(w->study.options, w->scan), w->study.options.outDir);

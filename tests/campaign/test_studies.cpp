@@ -118,7 +118,7 @@ TEST(StudySweeps, BadListsAreRefusedNamingTheOption) {
             parseNumberList(bad, "--elevations");
             ADD_FAILURE() << "accepted '" << bad << "'";
         } catch (const InputError& e) {
-            EXPECT_EQ(e.file(), "--elevations");
+            EXPECT_EQ(e.where(), "--elevations");
         }
     }
     StudyOptions s;
@@ -143,7 +143,7 @@ TEST(StudySweeps, BadListsAreRefusedNamingTheOption) {
         try {
             windSweepText(s, bad);
         } catch (const InputError& e) {
-            return e.file();
+            return e.where();
         }
         return "accepted";
     };
