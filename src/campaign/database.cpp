@@ -148,7 +148,7 @@ CaseRow readRow(const Stmt& s) {
     r.scanPattern = s.text(c++);
     r.scanFeedforward = s.boolean(c++);
     r.durationS = s.real(c++);
-    r.status = s.text(c++);
+    r.status = parseCaseStatus(s.text(c++));
     r.attempts = s.integer(c++);
     r.runStatus = s.text(c++);
     r.error = s.text(c++);
@@ -190,7 +190,7 @@ void bindRow(Stmt& s, const CaseRow& r) {
     int c = 1;
     s.bind(c++, r.id);
     c = bindDefinition(s, r, c);
-    s.bind(c++, r.status);
+    s.bind(c++, std::string(caseStatusName(r.status)));
     s.bind(c++, r.attempts);
     s.bindTextOrNull(c++, r.runStatus);
     s.bindTextOrNull(c++, r.error);
@@ -214,6 +214,22 @@ std::optional<double> jsonNumber(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+const char* caseStatusName(CaseStatus s) {
+    switch (s) {
+        case CaseStatus::Pending: return "pending";
+        case CaseStatus::Running: return "running";
+        case CaseStatus::Done: return "done";
+        case CaseStatus::Failed: return "failed";
+    }
+    return "pending";
+}
+
+CaseStatus parseCaseStatus(const std::string& text) {
+    for (CaseStatus s : {CaseStatus::Pending, CaseStatus::Running, CaseStatus::Done, CaseStatus::Failed})
+        if (text == caseStatusName(s)) return s;
+    throw RunError("campaign database: unknown case status '" + text + "' (pending, running, done, failed)");
+}
 
 const std::vector<std::string>& figureColumns() {
     static const std::vector<std::string> cols = [] {
@@ -359,9 +375,9 @@ void Database::refreshCase(const CaseRow& r) {
     s.step();
 }
 
-void Database::setStatus(const std::string& id, const std::string& status) {
+void Database::setStatus(const std::string& id, CaseStatus status) {
     Stmt s(db_, "UPDATE cases SET status = ? WHERE id = ?");
-    s.bind(1, status);
+    s.bind(1, std::string(caseStatusName(status)));
     s.bind(2, id);
     s.step();
 }

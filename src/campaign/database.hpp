@@ -25,12 +25,19 @@ struct CaseResult {
     nlohmann::json summary;         ///< summary.json content (null if the case never ran)
 };
 
+/// State of a case in the campaign database (the `status` column).
+enum class CaseStatus { Pending, Running, Done, Failed };
+/// "pending", "running", "done", "failed": the text in the database and in reports.
+const char* caseStatusName(CaseStatus s);
+/// Inverse of caseStatusName; RunError for any other text (a database not written by boresight).
+CaseStatus parseCaseStatus(const std::string& text);
+
 /// One row of the `cases` table. Figures are arcsec; times seconds.
 struct CaseRow {
     std::string id, name, group;
     long long seq = 0;
     std::string parameters = "{}", caseJson = "{}", caseYaml;  // JSON / JSON / YAML text
-    std::string status = "pending";                            // pending | running | done | failed
+    CaseStatus status = CaseStatus::Pending;
     long long attempts = 0;
     std::string runStatus, error, worker, host, startedUtc, finishedUtc, runDir, summary;
     std::optional<double> wallS, elapsedS, simS, realTimeFactor;
@@ -84,7 +91,7 @@ public:
     void putCase(const CaseRow& row);
     /// Update name/group/seq/parameters/case text of a row that is not done.
     void refreshCase(const CaseRow& row);
-    void setStatus(const std::string& id, const std::string& status);
+    void setStatus(const std::string& id, CaseStatus status);
     /// status = running, attempts + 1, started time, worker.
     void markRunning(const std::string& id, const std::string& worker, const std::string& startedUtc);
     /// status = done (runStatus ok) or failed; figures and timings from the summary.

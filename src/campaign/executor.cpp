@@ -127,7 +127,7 @@ CaseRow rowFor(const SweepCase& c) {
     r.parameters = c.parameters.dump();
     r.caseJson = c.caseJson.dump();
     r.caseYaml = c.caseYaml;
-    r.status = "pending";
+    r.status = CaseStatus::Pending;
     extractCaseKeys(r);
     return r;
 }
@@ -242,7 +242,7 @@ std::optional<std::pair<double, double>> measuredRealTimeFactor(Database& db) {
     double sim = 0, wall = 0, over = 0;
     int n = 0;
     for (const CaseRow& r : db.loadCases()) {
-        if (r.status != "done" || !r.simS || !r.wallS || !(*r.wallS > 0)) continue;
+        if (r.status != CaseStatus::Done || !r.simS || !r.wallS || !(*r.wallS > 0)) continue;
         sim += *r.simS;
         wall += *r.wallS;
         if (r.elapsedS) over += std::max(0.0, *r.elapsedS - *r.wallS);
@@ -351,12 +351,12 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
             auto it = existing.find(c.id);
             if (it == existing.end()) {
                 db.putCase(rowFor(c));
-            } else if (it->second.status == "done") {
+            } else if (it->second.status == CaseStatus::Done) {
                 ++doneBefore;
                 continue;
             } else {
                 db.refreshCase(rowFor(c));
-                if (it->second.status == "failed" && it->second.attempts >= o.maxAttempts) {
+                if (it->second.status == CaseStatus::Failed && it->second.attempts >= o.maxAttempts) {
                     ++exhausted;
                     continue;
                 }
@@ -479,7 +479,7 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
                 const SweepCase& c = sweep.cases[indexOf.at(s->caseId)];
                 if (g_stopSignal && r->runStatus == "crashed") {
                     // Most likely killed by the same signal that stops the campaign: not the case's fault.
-                    db.setStatus(c.id, "pending");
+                    db.setStatus(c.id, CaseStatus::Pending);
                     continue;
                 }
                 if (r->worker.empty()) r->worker = s->label();
@@ -507,7 +507,7 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
             if (s->busy) {
                 s->abandon();
                 try {
-                    db.setStatus(s->caseId, "pending");
+                    db.setStatus(s->caseId, CaseStatus::Pending);
                 } catch (...) {
                 }
             }
@@ -524,7 +524,7 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
         for (auto& s : slots)
             if (s->busy) {
                 s->abandon();
-                db.setStatus(s->caseId, "pending");
+                db.setStatus(s->caseId, CaseStatus::Pending);
                 ++back;
             }
         std::printf("interrupted (signal %d): %d case%s in flight returned to pending; run the same command again to "
@@ -541,8 +541,8 @@ int runCampaign(const Sweep& sweep, const RunOptions& o) {
     for (std::size_t i : selected) mine.insert(sweep.cases[i].id);
     for (const CaseRow& r : db.loadCases()) {
         if (!mine.count(r.id)) continue;
-        if (r.status == "done") ++done;
-        else if (r.status == "failed") ++failed;
+        if (r.status == CaseStatus::Done) ++done;
+        else if (r.status == CaseStatus::Failed) ++failed;
         else ++other;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -14,9 +14,9 @@ namespace fs = std::filesystem;
 namespace boresight::campaign {
 namespace {
 
-int rank(const std::string& status) {
-    if (status == "done") return 3;
-    if (status == "failed") return 2;
+int rank(CaseStatus status) {
+    if (status == CaseStatus::Done) return 3;
+    if (status == CaseStatus::Failed) return 2;
     return 1;  // pending / running
 }
 
@@ -95,7 +95,7 @@ MergeStats mergeCampaigns(const std::vector<std::string>& sources, const std::st
                 if (it != have.end()) {
                     if (rank(r.status) <= rank(it->second.status)) {
                         ++st.kept;
-                        if (r.status == "done" && it->second.status == "done" && !sameFigures(r, it->second)) {
+                        if (r.status == CaseStatus::Done && it->second.status == CaseStatus::Done && !sameFigures(r, it->second)) {
                             ++st.differing;
                             st.warnings.push_back("case " + r.id + " (" + r.name + ") is done in " + src +
                                                   " with other figures than already merged; kept the first");
@@ -107,7 +107,7 @@ MergeStats mergeCampaigns(const std::vector<std::string>& sources, const std::st
                     ++st.added;
                 }
                 CaseRow copy = r;
-                if (copy.status == "running") copy.status = "pending";
+                if (copy.status == CaseStatus::Running) copy.status = CaseStatus::Pending;
                 if (!r.runDir.empty()) {
                     const fs::path from = fs::path(src) / r.runDir;
                     if (fs::is_directory(from)) linkTree(from, target / r.runDir);

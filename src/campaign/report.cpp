@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "src/common/format.hpp"
 #include "controllers/control_config.hpp"
 #include "src/campaign/database.hpp"
 #include "src/campaign/folder.hpp"
@@ -146,11 +147,7 @@ Stat stat(const std::vector<const Rec*>& rs, F get) {
     return s;
 }
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatPrintf(f, v); }
 
 // --- output --------------------------------------------------------------------------
 
@@ -620,7 +617,7 @@ std::string resultsCsv(const std::vector<CaseRow>& rows) {
     auto opt = [](const std::optional<double>& v) { return v ? Cell{"", *v} : textCell(""); };
     for (const CaseRow& r : rows) {
         std::vector<Cell> row = {textCell(r.id),         textCell(r.name),      textCell(r.group),
-                                 textCell(r.status),     textCell(r.runStatus), numberCell(static_cast<double>(r.attempts), 0),
+                                 textCell(caseStatusName(r.status)),     textCell(r.runStatus), numberCell(static_cast<double>(r.attempts), 0),
                                  textCell(r.caseType),   opt(r.elevationDeg),   opt(r.azimuthDeg),
                                  opt(r.windSpeedMs),     opt(r.windAoaDeg),     textCell(r.scanPattern),
                                  textCell(r.scanFeedforward ? (*r.scanFeedforward ? "true" : "false") : ""),
@@ -681,10 +678,10 @@ ReportResult writeReport(const ReportOptions& o) {
     std::vector<const CaseRow*> failed;
     for (const CaseRow& r : rows) {
         ++res.cases;
-        if (r.status == "done") {
+        if (r.status == CaseStatus::Done) {
             ++res.done;
             recs.push_back(makeRec(r));
-        } else if (r.status == "failed") {
+        } else if (r.status == CaseStatus::Failed) {
             ++res.failed;
             failed.push_back(&r);
         } else {

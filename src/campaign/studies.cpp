@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "src/common/format.hpp"
 #include "src/campaign/executor.hpp"
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
@@ -25,14 +26,7 @@ namespace boresight::campaign {
 namespace {
 
 /// Shortest text that reads back as the same double (no 59.99999999999999 for 60).
-std::string num(double v) {
-    char b[40];
-    for (int digits = 6; digits <= 17; ++digits) {
-        std::snprintf(b, sizeof b, "%.*g", digits, v);
-        if (std::strtod(b, nullptr) == v) break;  // strtod: no exception for subnormals
-    }
-    return b;
-}
+std::string num(double v) { return formatShortest(v); }
 
 /// "20, 60 and 90" for prose.
 std::string prose(const std::vector<double>& v) {
@@ -113,7 +107,7 @@ struct ScanCell {
 std::vector<ScanCell> scanCells(const std::vector<CaseRow>& rows) {
     std::map<std::pair<long long, int>, ScanCell> cells;
     for (const CaseRow& r : rows) {
-        if (r.status != "done" || (r.caseType != "scan" && r.caseType != "both") || !r.elevationDeg) continue;
+        if (r.status != CaseStatus::Done || (r.caseType != "scan" && r.caseType != "both") || !r.elevationDeg) continue;
         const int ff = r.scanFeedforward ? (*r.scanFeedforward ? 1 : 0) : -1;
         ScanCell& c = cells[{std::llround(*r.elevationDeg * 1e6), ff}];
         c.el = *r.elevationDeg;
@@ -405,7 +399,7 @@ StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o) {
         // Time plots at the elevation nearest the plot elevation.
         const CaseRow* best[2] = {nullptr, nullptr};
         for (const CaseRow& row : rows) {
-            if (row.status != "done" || !row.elevationDeg || !row.scanFeedforward || row.runDir.empty()) continue;
+            if (row.status != CaseStatus::Done || !row.elevationDeg || !row.scanFeedforward || row.runDir.empty()) continue;
             const CaseRow*& b = best[*row.scanFeedforward ? 1 : 0];
             if (!b || std::fabs(*row.elevationDeg - o.plotElevationDeg) < std::fabs(*b->elevationDeg - o.plotElevationDeg))
                 b = &row;

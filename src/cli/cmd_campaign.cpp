@@ -65,7 +65,7 @@ void dryRun(const Sweep& sw, const CampaignArgs& a, const Shard& shard) {
         const SweepCase& c = sw.cases[i];
         const std::string err = checker.check(sw, c);
         std::string status = "new";
-        if (auto it = rows.find(c.id); it != rows.end()) status = it->second.status;
+        if (auto it = rows.find(c.id); it != rows.end()) status = caseStatusName(it->second.status);
         if (!err.empty() && status != "done") {
             status = "INVALID";
             invalid.emplace_back(c.name, err);
@@ -199,7 +199,7 @@ void statusCommand(const std::string& dir, bool failedOnly) {
     const auto rows = db.loadCases();
     std::map<std::string, int> byStatus, byRun;
     for (const auto& r : rows) {
-        ++byStatus[r.status];
+        ++byStatus[caseStatusName(r.status)];
         if (!r.runStatus.empty()) ++byRun[r.runStatus];
     }
     std::printf("campaign %s in %s: %zu cases", db.getMeta("campaign").value_or("?").c_str(), dir.c_str(), rows.size());
@@ -219,7 +219,7 @@ void statusCommand(const std::string& dir, bool failedOnly) {
         std::printf("'running' cases are in flight, or were when a campaign was killed; the next run of the campaign "
                     "starts them again\n");
     for (const auto& r : rows) {
-        if (!failedOnly || r.status != "failed") continue;
+        if (!failedOnly || r.status != CaseStatus::Failed) continue;
         std::printf("%s  %s  %s (%lld attempt%s): %s\n", r.id.c_str(), r.name.c_str(), r.runStatus.c_str(), r.attempts,
                     r.attempts == 1 ? "" : "s", r.error.c_str());
     }

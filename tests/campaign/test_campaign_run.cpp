@@ -37,6 +37,9 @@ using boresight::testing::TempDir;
 
 namespace {
 
+constexpr double kLinearityTolRel = 1e-3;  // PE of a linear structure scales with the torque
+constexpr double kCsvTolRel = 1e-9;        // CSV and tables hold 10 significant digits
+
 const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
 
 /// Six short tracking cases: two elevations, three torque steps on the M2 unit.
@@ -63,7 +66,7 @@ using Results = std::map<std::string, std::tuple<std::string, std::string, std::
 Results results(const fs::path& dir) {
     Database db((dir / "campaign.sqlite").string(), true);
     Results r;
-    for (const CaseRow& row : db.loadCases()) r[row.id] = {row.name, row.status, row.runStatus, row.figures};
+    for (const CaseRow& row : db.loadCases()) r[row.id] = {row.name, caseStatusName(row.status), row.runStatus, row.figures};
     return r;
 }
 
@@ -135,8 +138,8 @@ TEST_F(CampaignRun, LocalRunCompletesEveryCaseLikeBoresightRun) {
     // The torque step response is linear in the torque: PE doubles with the torque (same elevation).
     std::map<std::string, double> xel;
     for (const auto& [id, v] : *ref_) xel[std::get<0>(v)] = *std::get<3>(v)[1];  // pe_xel_dynamic
-    EXPECT_NEAR(xel.at("small-el20-torque200000") / xel.at("small-el20-torque100000"), 2.0, 1e-3);
-    EXPECT_NEAR(xel.at("small-el60-torque300000") / xel.at("small-el60-torque100000"), 3.0, 1e-3);
+    EXPECT_NEAR(xel.at("small-el20-torque200000") / xel.at("small-el20-torque100000"), 2.0, kLinearityTolRel);
+    EXPECT_NEAR(xel.at("small-el60-torque300000") / xel.at("small-el60-torque100000"), 3.0, kLinearityTolRel);
 
     // A case is run exactly like `boresight run`: its case text run on its own gives the same figures.
     Database db((dir_->path() / "ref" / "campaign.sqlite").string(), true);
@@ -258,7 +261,7 @@ TEST(CampaignResume, KilledMidRunAndRestartedCompletesEveryCaseOnce) {
         Database db((dir / "campaign.sqlite").string(), true);
         EXPECT_EQ(db.integrityCheck(), "ok");
         for (const CaseRow& r : db.loadCases())
-            if (r.status == "done") finishedBefore[r.id] = r.finishedUtc;
+            if (r.status == CaseStatus::Done) finishedBefore[r.id] = r.finishedUtc;
     }
     const int doneBefore = static_cast<int>(finishedBefore.size());
     ASSERT_GE(doneBefore, 2);
@@ -274,7 +277,7 @@ TEST(CampaignResume, KilledMidRunAndRestartedCompletesEveryCaseOnce) {
     const std::vector<CaseRow> rows = db.loadCases();
     ASSERT_EQ(rows.size(), 6u);
     for (const CaseRow& row : rows) {
-        EXPECT_EQ(row.status, "done") << row.name;
+        EXPECT_EQ(row.status, CaseStatus::Done) << row.name;
         auto it = finishedBefore.find(row.id);
         if (it != finishedBefore.end()) {
             EXPECT_EQ(row.finishedUtc, it->second) << row.name << " was run again";
@@ -314,8 +317,8 @@ TEST(CampaignFailures, RecordedWithTheirErrorsWithoutStoppingTheOthers) {
         for (const CaseRow& row : db.loadCases()) byName[row.name] = row;
     }
     ASSERT_EQ(byName.size(), 4u);
-    EXPECT_EQ(byName["fail-good"].status, "done");
-    EXPECT_EQ(byName["fail-diverges"].status, "failed");
+    EXPECT_EQ(byName["fail-good"].status, CaseStatus::Done);
+    EXPECT_EQ(byName["fail-diverges"].status, CaseStatus::Failed);
     EXPECT_EQ(byName["fail-diverges"].runStatus, "diverged");
     EXPECT_NE(byName["fail-diverges"].error.find("diverged"), std::string::npos) << byName["fail-diverges"].error;
     EXPECT_TRUE(fs::exists(fs::path(dir) / byName["fail-diverges"].runDir / "summary.json"));  // partial run kept
@@ -483,7 +486,7 @@ TEST(CampaignReport, WindBudgetAndScanTablesFromTheDatabase) {
             r.parameters = params.dump();
             r.caseYaml = "{}";
             extractCaseKeys(r);
-            r.status = "done";
+            r.status = CaseStatus::Done;
             r.runStatus = "ok";
             r.figures.assign(figureColumns().size(), 0.0);
             const auto& cols = figureColumns();
@@ -595,7 +598,7 @@ TEST(CampaignReport, WindCampaignBudgetFromTheRunsThemselves) {
     {
         Database db((t / "c" / "campaign.sqlite").string(), true);
         for (const CaseRow& row : db.loadCases()) {
-            ASSERT_EQ(row.status, "done") << row.error;
+            ASSERT_EQ(row.status, CaseStatus::Done) << row.error;
             ASSERT_TRUE(row.windSpeedMs && row.windAoaDeg);
             combined[*row.windSpeedMs].push_back(std::hypot(*row.figure("pe_xel_dynamic"), *row.figure("pe_el_dynamic")));
         }
@@ -624,9 +627,9 @@ TEST(CampaignReport, WindCampaignBudgetFromTheRunsThemselves) {
         const auto& c = combined[speed[i]];
         const double mean = 0.5 * (c[0] + c[1]), worst = std::max(c[0], c[1]);
         const auto& row = rows[static_cast<std::size_t>(i) + 1];
-        EXPECT_NEAR(std::stod(row[2]), mean, 1e-9 * mean);
-        EXPECT_NEAR(std::stod(row[3]), worst, 1e-9 * worst);
-        EXPECT_NEAR(std::stod(row[4]), alloc[i] / mean, 1e-9 * alloc[i] / mean);
+        EXPECT_NEAR(std::stod(row[2]), mean, kCsvTolRel * mean);
+        EXPECT_NEAR(std::stod(row[3]), worst, kCsvTolRel * worst);
+        EXPECT_NEAR(std::stod(row[4]), alloc[i] / mean, kCsvTolRel * alloc[i] / mean);
         EXPECT_EQ(row[7], "simulated");
     }
     EXPECT_EQ(rows[3][2], "n/a");  // 15 m/s: beyond the simulated speeds

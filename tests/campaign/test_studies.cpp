@@ -28,6 +28,8 @@ using boresight::testing::TempDir;
 
 namespace {
 
+constexpr double kCsvTol = 1e-9;  // CSV tables hold 10 significant digits (relative for values above 1)
+
 const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
 
 /// CSV as rows of cells (no quoted commas in the tables read here).
@@ -50,7 +52,7 @@ nlohmann::json readJson(const fs::path& p) {
 
 CaseRow scanRow(double el, bool ff, double base) {
     CaseRow r;
-    r.status = "done";
+    r.status = CaseStatus::Done;
     r.caseType = "scan";
     r.elevationDeg = el;
     r.scanFeedforward = ff;
@@ -240,7 +242,7 @@ TEST(StudySweeps, ScanSweepWritesTheDecompositionTheTimePlotsAndAgreesWithTheRun
         for (int k = 0; k < 2; ++k) {
             const std::string key = std::string(k == 0 ? "20" : "30") + "-" + row[2];
             const double want = summaries.at(key).at(group.at(row[0])).at(row[1] == "XEL" ? "xel" : "el").at("dynamic");
-            EXPECT_NEAR(std::stod(row[3 + k]), want, 1e-9 * std::max(1.0, want)) << row[0] << " " << row[1] << " " << key;
+            EXPECT_NEAR(std::stod(row[3 + k]), want, kCsvTol * std::max(1.0, want)) << row[0] << " " << row[1] << " " << key;
         }
     }
     // Feedforward reduces the control contribution of both axes.
@@ -323,8 +325,8 @@ TEST(StudySweeps, WindSweepTablesAreMeansOverTheAnglesOfTheRuns) {
             xel += j.at("pe_arcsec").at("xel").at("dynamic").get<double>() / 2;
             ctrlEl += j.at("control_arcsec").at("el").at("dynamic").get<double>() / 2;
         }
-        EXPECT_NEAR(std::stod(all[i][col("PE XEL mean")]), xel, 1e-9);
-        EXPECT_NEAR(std::stod(all[i][col("control EL mean")]), ctrlEl, 1e-9);
+        EXPECT_NEAR(std::stod(all[i][col("PE XEL mean")]), xel, kCsvTol);
+        EXPECT_NEAR(std::stod(all[i][col("control EL mean")]), ctrlEl, kCsvTol);
     }
     // Budget rows for the three default allocations; 15 m/s was not simulated (n/a).
     const auto budget = readCsv(out / "tables" / "budget.csv");
