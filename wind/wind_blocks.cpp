@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
@@ -21,11 +22,7 @@ const char* statusName(BlockStatus s) {
     return "?";
 }
 
-std::string fmt(const char* f, double x) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, x);
-    return b;
-}
+std::string fmt(const char* f, double x) { return formatPrintf(f, x); }
 
 }  // namespace
 

@@ -222,4 +222,20 @@ std::string formatWindCsv(const WindSeries& s, const std::vector<std::string>& c
     return out;
 }
 
+std::vector<std::string> describeSynth(const SynthOptions& o, const SynthResult& r) {
+    const SpectrumModel& m = r.model;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "spectrum=%s rms_speed=%g m/s mean_speed=%.6g m/s turbulence_intensity=%.6g height=%g m "
+                  "direction_from=%g deg rate=%g Hz duration=%g s seed=%llu",
+                  spectrumName(m.kind).c_str(), o.speedMs, m.meanSpeedMs, m.turbulenceIntensity, m.heightM,
+                  units::radToDeg(o.directionRad), o.rateHz, o.durationS, static_cast<unsigned long long>(o.seed));
+    std::vector<std::string> lines = {buf};
+    std::snprintf(buf, sizeof buf,
+                  "sigma_u=%.6g sigma_v=%.6g sigma_w=%.6g m/s; lengths L_u=%.6g L_v=%.6g L_w=%.6g m; scale=%.9f",
+                  m.sigma[0], m.sigma[1], m.sigma[2], m.lengthM[0], m.lengthM[1], m.lengthM[2], r.scale);
+    lines.push_back(buf);
+    return lines;
+}
+
 }  // namespace boresight::wind

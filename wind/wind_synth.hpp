@@ -80,4 +80,10 @@ SynthResult synthesizeWind(const SynthOptions& options);
 /// `comments`), readable by readWindFiles.
 std::string formatWindCsv(const WindSeries& series, const std::vector<std::string>& comments = {});
 
+/// The two comment lines `boresight wind synth` writes above the CSV: the
+/// options (spectrum, RMS and mean speed, turbulence intensity, height,
+/// direction, rate, duration, seed) and the spectrum model of the result
+/// (sigmas, length scales, the scale factor to the exact RMS speed).
+std::vector<std::string> describeSynth(const SynthOptions& options, const SynthResult& result);
+
 }  // namespace boresight::wind

@@ -99,19 +99,10 @@ void runSynth(const SynthArgs& a) {
     o.directionRad = units::degToRad(a.directionDeg);
     o.seed = a.seed;
     wind::SynthResult r = wind::synthesizeWind(o);
-    const wind::SpectrumModel& m = r.model;
-    std::ostringstream desc;
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "spectrum=%s rms_speed=%g m/s mean_speed=%.6g m/s turbulence_intensity=%.6g height=%g m "
-                  "direction_from=%g deg rate=%g Hz duration=%g s seed=%llu",
-                  wind::spectrumName(m.kind).c_str(), a.speed, m.meanSpeedMs, m.turbulenceIntensity, m.heightM,
-                  a.directionDeg, a.rate, a.duration, static_cast<unsigned long long>(a.seed));
-    std::string params = buf;
-    std::snprintf(buf, sizeof buf,
-                  "sigma_u=%.6g sigma_v=%.6g sigma_w=%.6g m/s; lengths L_u=%.6g L_v=%.6g L_w=%.6g m; scale=%.9f",
-                  m.sigma[0], m.sigma[1], m.sigma[2], m.lengthM[0], m.lengthM[1], m.lengthM[2], r.scale);
-    std::string params2 = buf;
+    const std::vector<std::string> desc = wind::describeSynth(o, r);
+    const std::string& params = desc[0];
+    const std::string& params2 = desc[1];
+    char buf[1024];
     std::vector<std::string> comments = {"boresight wind synth (x = east, y = north, z = up; m/s)", params, params2};
     writeOutput(a.out, wind::formatWindCsv(r.series, comments));
     if (a.out != "-") {
