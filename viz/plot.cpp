@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/atomic_file.hpp"
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 
 namespace fs = std::filesystem;
@@ -31,9 +32,7 @@ std::string quote(const std::string& s) {
 
 std::string num(double v) {
     if (!std::isfinite(v)) return "NaN";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
+    return formatGeneral(v, 10);
 }
 
 int runGnuplot(const fs::path& script) {

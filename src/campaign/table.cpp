@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "src/common/format.hpp"
+
 namespace boresight::campaign {
 namespace {
 
@@ -58,9 +60,7 @@ Cell numberCell(double v, int digits) {
         c.text = std::isinf(v) ? (v > 0 ? "inf" : "-inf") : "n/a";
         return c;
     }
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*f", digits, v);
-    c.text = b;
+    c.text = formatFixed(v, digits);
     c.value = v;
     return c;
 }
@@ -91,9 +91,7 @@ std::string toCsv(const Table& t) {
             if (c) csv << ",";
             if (c >= r.size()) continue;
             if (r[c].value) {
-                char b[64];
-                std::snprintf(b, sizeof b, "%.10g", *r[c].value);
-                csv << b;
+                csv << formatGeneral(*r[c].value, 10);
             } else {
                 csv << csvField(r[c].text);
             }

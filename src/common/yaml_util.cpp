@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 
@@ -134,11 +135,7 @@ double YamlNode::getDouble(const std::string& key, double fallback) const {
 }
 
 namespace {
-std::string fmt(double v) {
-    std::ostringstream ss;
-    ss << v;
-    return ss.str();
-}
+std::string fmt(double v) { return formatGeneral(v); }
 }  // namespace
 
 double YamlNode::getDoubleIn(const std::string& key, double lo, double hi) const {

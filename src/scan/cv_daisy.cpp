@@ -20,6 +20,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/scan/pattern.hpp"
@@ -66,12 +67,7 @@ double s5(double x) { return x * x * x * (10 - 15 * x + 6 * x * x); }
 double s5d(double x) { return 30 * x * x * (1 - x) * (1 - x); }
 double s5i(double x) { return x * x * x * x * (2.5 - 3 * x + x * x); }
 
-std::string fmt(double v) {
-    std::ostringstream ss;
-    ss.precision(4);
-    ss << v;
-    return ss.str();
-}
+std::string fmt(double v) { return formatGeneral(v, 4); }
 
 class CvDaisyPattern : public Pattern {
 public:

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/scan/pattern.hpp"
@@ -39,12 +40,7 @@ double calcSmoothstep7Integral(double x) {
 
 namespace {
 
-std::string fmt(double v) {
-    std::ostringstream ss;
-    ss.precision(4);
-    ss << v;
-    return ss.str();
-}
+std::string fmt(double v) { return formatGeneral(v, 4); }
 
 /// (x, y) rotated by the angle jet a.
 void rotate(const Jet3& a, Jet3& x, Jet3& y) {

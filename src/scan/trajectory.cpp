@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/scan/projection.hpp"
@@ -23,13 +24,7 @@ constexpr double kAtCentre = 1e-12;       // [rad] a pattern start/end this clos
 constexpr int kGoldenIterations = 32;
 constexpr std::size_t kMaxRefined = 24;   // refined local maxima per quantity
 
-std::string fmtNum(double v, int precision = 4) {
-    std::ostringstream ss;
-    ss.setf(std::ios::fixed);
-    ss.precision(precision);
-    ss << v;
-    return ss.str();
-}
+std::string fmtNum(double v, int precision = 4) { return formatFixed(v, precision); }
 
 /// Maximise f on [a, b] (unimodal near the sample), return the best value and where.
 double refineMax(const std::function<double(double)>& f, double a, double b, double& where) {
