@@ -11,6 +11,13 @@
 namespace boresight::control {
 namespace {
 
+constexpr double kStateSpaceTolRel = 1e-9;  // controller step vs its own state-space form
+constexpr double kDcGainTol = 1e-12;        // filter gain near DC
+constexpr double kResonanceGainTol = 1e-9;  // low-pass gain 1/(2 zeta) at its natural frequency (prewarped)
+constexpr double kNotchDepthTolDb = 1e-6;   // notch depth at its centre (prewarped)
+constexpr double kFarFromNotchTol = 0.05;   // gain well above the notch
+constexpr double kHeldOutputTol = 1e-6;     // output of a held or proportional step
+
 AxisConfig configWithFilters() {
     AxisConfig c;
     c.axis = "az";
@@ -39,8 +46,8 @@ TEST(AxisController, StepEqualsLinearModelWhenUnsaturated) {
         const double yLin = (lin.C * x + lin.D * u)(0);
         const double y = ctl.step(in);
         x = lin.A * x + lin.B * u;
-        EXPECT_NEAR(y, yLin, 1e-9 * std::max(1.0, std::abs(y))) << "sample " << k;
-        EXPECT_NEAR((ctl.state() - x).norm(), 0, 1e-9 * std::max(1.0, x.norm()));
+        EXPECT_NEAR(y, yLin, kStateSpaceTolRel * std::max(1.0, std::abs(y))) << "sample " << k;
+        EXPECT_NEAR((ctl.state() - x).norm(), 0, kStateSpaceTolRel * std::max(1.0, x.norm()));
     }
 }
 
@@ -52,19 +59,19 @@ TEST(AxisController, FiltersMatchPrototypesAtTheirFrequency) {
     };
     // Low-pass: unit DC gain, |H| = 1/(2 zeta) at the (prewarped) corner.
     Biquad lp = designFilter({FilterType::LowPass, 20.0, 0.6, 0, 0}, T);
-    EXPECT_NEAR(std::abs(response(lp, 1e-6)), 1.0, 1e-12);
-    EXPECT_NEAR(std::abs(response(lp, 20.0)), 1.0 / (2 * 0.6), 1e-9);
+    EXPECT_NEAR(std::abs(response(lp, 1e-6)), 1.0, kDcGainTol);
+    EXPECT_NEAR(std::abs(response(lp, 20.0)), 1.0 / (2 * 0.6), kResonanceGainTol);
     // Notch: unit DC gain, depth at the centre, -3 dB near centre +- width/2.
     Biquad n = designFilter({FilterType::Notch, 7.0, 0, 2.0, 18.0}, T);
-    EXPECT_NEAR(std::abs(response(n, 1e-6)), 1.0, 1e-12);
-    EXPECT_NEAR(20 * std::log10(std::abs(response(n, 7.0))), -18.0, 1e-6);
-    EXPECT_NEAR(std::abs(response(n, 40.0)), 1.0, 0.05);
+    EXPECT_NEAR(std::abs(response(n, 1e-6)), 1.0, kDcGainTol);
+    EXPECT_NEAR(20 * std::log10(std::abs(response(n, 7.0))), -18.0, kNotchDepthTolDb);
+    EXPECT_NEAR(std::abs(response(n, 40.0)), 1.0, kFarFromNotchTol);
 }
 
 TEST(AxisController, PreloadHoldsTheTorqueWithoutTransient) {
     AxisController ctl(configWithFilters(), 0.005, 0.0, 0.0);
     ctl.preloadTorque(12345.0);
-    for (int k = 0; k < 200; ++k) EXPECT_NEAR(ctl.step(AxisInputs{}), 12345.0, 1e-6);
+    for (int k = 0; k < 200; ++k) EXPECT_NEAR(ctl.step(AxisInputs{}), 12345.0, kHeldOutputTol);
 }
 
 TEST(AxisController, TorqueLimitAndAntiWindup) {
@@ -99,7 +106,7 @@ TEST(AxisController, RateLimitClampsTheVelocityDemand) {
     AxisController ctl(c, 0.005, 0.0, 0.0);
     AxisInputs in;
     in.command = 1.0;  // kp * e = 3 rad/s, clamped to 0.01 rad/s
-    EXPECT_NEAR(ctl.step(in), c.velocityKp * 0.01, 1e-6);
+    EXPECT_NEAR(ctl.step(in), c.velocityKp * 0.01, kHeldOutputTol);
 }
 
 }  // namespace

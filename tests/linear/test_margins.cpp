@@ -15,6 +15,10 @@ constexpr double kDeg = 180.0 / M_PI;
 constexpr double kPmTolDeg = 1e-6;
 constexpr double kFreqTolRel = 1e-7;
 
+constexpr double kPhaseCrossoverTolHz = 1e-6;
+constexpr double kGmTolDb = 1e-6;
+constexpr double kBandwidthTolRel = 2e-6;
+
 cd jw(double fHz) { return cd(0, 2 * M_PI * fHz); }
 
 TEST(Margins, IntegratorWithDelay) {
@@ -25,8 +29,8 @@ TEST(Margins, IntegratorWithDelay) {
     EXPECT_NEAR(m.gainCrossoverHz, K / (2 * M_PI), kFreqTolRel * K);
     EXPECT_NEAR(m.phaseMarginDeg, 90.0 - K * tau * kDeg, kPmTolDeg);
     const double wpc = M_PI / (2 * tau);
-    EXPECT_NEAR(m.phaseCrossoverHz, wpc / (2 * M_PI), 1e-6);
-    EXPECT_NEAR(m.gainMarginDb, 20 * std::log10(wpc / K), 1e-6);
+    EXPECT_NEAR(m.phaseCrossoverHz, wpc / (2 * M_PI), kPhaseCrossoverTolHz);
+    EXPECT_NEAR(m.gainMarginDb, 20 * std::log10(wpc / K), kGmTolDb);
 }
 
 TEST(Margins, SecondOrderWithoutPhaseCrossoverHasInfiniteGainMargin) {
@@ -60,10 +64,10 @@ TEST(Margins, PiControlOfSecondOrderPlant) {
     ASSERT_GT(std::abs(L(0.9).imag()) * std::abs(L(5).imag()), 0);
     ASSERT_LT(L(wpc).real(), 0);
     Margins m = computeMargins([&](double f) { return L(2 * M_PI * f); }, 1e-3, 1e3);
-    EXPECT_NEAR(m.gainCrossoverHz, wc / (2 * M_PI), 1e-7);
+    EXPECT_NEAR(m.gainCrossoverHz, wc / (2 * M_PI), kFreqTolRel);
     EXPECT_NEAR(m.phaseMarginDeg, 180 + std::arg(L(wc)) * kDeg, kPmTolDeg);
-    EXPECT_NEAR(m.phaseCrossoverHz, wpc / (2 * M_PI), 1e-7);
-    EXPECT_NEAR(m.gainMarginDb, -20 * std::log10(std::abs(L(wpc))), 1e-6);
+    EXPECT_NEAR(m.phaseCrossoverHz, wpc / (2 * M_PI), kFreqTolRel);
+    EXPECT_NEAR(m.gainMarginDb, -20 * std::log10(std::abs(L(wpc))), kGmTolDb);
 }
 
 TEST(Margins, NoGainCrossoverMeansInfinitePhaseMargin) {
@@ -98,7 +102,7 @@ TEST(Bandwidth, FirstOrderClosedLoop) {
     const double a = 7.0;
     auto T = [&](double f) { return a / (jw(f) + a); };
     const double expected = a * std::sqrt(std::pow(10.0, 0.3) - 1) / (2 * M_PI);
-    EXPECT_NEAR(bandwidthHz(T, 1e-3, 1e3), expected, 2e-6 * expected);
+    EXPECT_NEAR(bandwidthHz(T, 1e-3, 1e3), expected, kBandwidthTolRel * expected);
 }
 
 TEST(Bandwidth, NeverDropsIsInfinite) {

@@ -21,6 +21,11 @@
 namespace boresight::linear {
 namespace {
 
+constexpr double kModelMarginTol = 0.05;      // deg / dB: Octave vs ours on the telescope's exported loop
+constexpr double kModelFreqTolHz = 1e-3;
+constexpr double kTextbookMarginTol = 1e-4;   // deg / dB: Octave vs ours on a small discrete loop
+constexpr double kTextbookFreqTolHz = 1e-6;
+
 bool octaveAvailable() {
     return std::system("octave --no-gui -q --eval 'pkg load control' >/dev/null 2>&1") == 0;
 }
@@ -90,10 +95,10 @@ TEST(Octave, ServoMarginsAgreeWithOctavesFrequencyResponse) {
                                    lin + "'));\nsys = ss(j.A, j.B, j.C, j.D, j.dt);\n[pm, fc, gm, fpc] = margins_from_freqresp(sys);\n"
                                    "printf('{\"pm\": %.10g, \"fc\": %.10g, \"gm\": %.10g, \"fpc\": %.10g}\\n', pm, fc, gm, fpc);\n";
         const nlohmann::json oct = lastJsonLine(runOctave(script, dir));
-        EXPECT_NEAR(oct["pm"].get<double>(), ours["phase_margin_deg"].get<double>(), 0.05) << axis;
-        EXPECT_NEAR(oct["fc"].get<double>(), ours["crossover_hz"].get<double>(), 1e-3) << axis;
-        EXPECT_NEAR(oct["gm"].get<double>(), ours["gain_margin_db"].get<double>(), 0.05) << axis;
-        EXPECT_NEAR(oct["fpc"].get<double>(), ours["phase_crossover_hz"].get<double>(), 1e-3) << axis;
+        EXPECT_NEAR(oct["pm"].get<double>(), ours["phase_margin_deg"].get<double>(), kModelMarginTol) << axis;
+        EXPECT_NEAR(oct["fc"].get<double>(), ours["crossover_hz"].get<double>(), kModelFreqTolHz) << axis;
+        EXPECT_NEAR(oct["gm"].get<double>(), ours["gain_margin_db"].get<double>(), kModelMarginTol) << axis;
+        EXPECT_NEAR(oct["fpc"].get<double>(), ours["phase_crossover_hz"].get<double>(), kModelFreqTolHz) << axis;
     }
 }
 
@@ -125,10 +130,10 @@ TEST(Octave, MarginOfALowOrderDiscreteLoop) {
             "printf('{\"gm\": %.10g, \"pm\": %.10g, \"fpc\": %.10g, \"fc\": %.10g}\\n', 20*log10(gm), pm, "
             "wcg/(2*pi), wcp/(2*pi));\n";
         const nlohmann::json oct = lastJsonLine(runOctave(script, dir));
-        EXPECT_NEAR(oct["pm"].get<double>(), ours.phaseMarginDeg, 1e-4) << delaySamples;
-        EXPECT_NEAR(oct["fc"].get<double>(), ours.gainCrossoverHz, 1e-6) << delaySamples;
-        EXPECT_NEAR(oct["gm"].get<double>(), ours.gainMarginDb, 1e-4) << delaySamples;
-        EXPECT_NEAR(oct["fpc"].get<double>(), ours.phaseCrossoverHz, 1e-6) << delaySamples;
+        EXPECT_NEAR(oct["pm"].get<double>(), ours.phaseMarginDeg, kTextbookMarginTol) << delaySamples;
+        EXPECT_NEAR(oct["fc"].get<double>(), ours.gainCrossoverHz, kTextbookFreqTolHz) << delaySamples;
+        EXPECT_NEAR(oct["gm"].get<double>(), ours.gainMarginDb, kTextbookMarginTol) << delaySamples;
+        EXPECT_NEAR(oct["fpc"].get<double>(), ours.phaseCrossoverHz, kTextbookFreqTolHz) << delaySamples;
     }
 }
 

@@ -15,6 +15,8 @@
 namespace boresight::linear {
 namespace {
 
+constexpr double kResponseTolRel = 1e-8;  // closed loop from the loop analysis vs formed from L
+
 struct Target {
     const char* axis;
     double el, pm, gm, bw;
@@ -61,7 +63,7 @@ TEST(ReferenceController, ClosedLoopEqualsLOverOnePlusL) {
         for (std::size_t i = 0; i < a.frequencyHz.size(); i += 97) {
             const std::complex<double> t =
                 T(closed.input(std::string(axis) + ".command"), closed.output(std::string(axis) + ".encoder"), a.frequencyHz[i]);
-            EXPECT_NEAR(std::abs(a.closedLoop[i] - t), 0, 1e-8 * std::max(1.0, std::abs(t))) << axis << " " << a.frequencyHz[i];
+            EXPECT_NEAR(std::abs(a.closedLoop[i] - t), 0, kResponseTolRel * std::max(1.0, std::abs(t))) << axis << " " << a.frequencyHz[i];
         }
     }
 }

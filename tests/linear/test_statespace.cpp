@@ -12,6 +12,10 @@ namespace {
 
 using cd = std::complex<double>;
 
+constexpr double kZohTolRel = 1e-10;          // zero-order-hold discretisation vs closed form
+constexpr double kExactTol = 1e-12;           // responses that are exact up to rounding
+constexpr double kModalVsDenseTolRel = 1e-8;  // modal frequency responder vs dense solve
+
 StateSpace firstOrder(double a) {
     StateSpace s;
     s.A = Eigen::MatrixXd::Constant(1, 1, -a);
@@ -41,7 +45,7 @@ TEST(Discretize, ZohOfFirstOrderWithFractionalDelayMatchesModifiedZTransform) {
                 expected = std::pow(z, -whole) * ((1 - e1) * z + (e1 - e)) / (a * z * (z - e));
             }
             const cd got = frequencyResponse(d, f)(0, 0);
-            EXPECT_NEAR(std::abs(got - expected) / std::abs(expected), 0, 1e-10) << "tau " << tau << " f " << f;
+            EXPECT_NEAR(std::abs(got - expected) / std::abs(expected), 0, kZohTolRel) << "tau " << tau << " f " << f;
         }
     }
 }
@@ -56,7 +60,7 @@ TEST(Discretize, ZohOfIntegratorIsTOverZMinusOne) {
     StateSpace d = discretizeZoh(c, T);
     for (double f : {0.01, 1.0, 50.0}) {
         const cd z = std::exp(cd(0, 2 * M_PI * f * T));
-        EXPECT_NEAR(std::abs(frequencyResponse(d, f)(0, 0) - T / (z - 1.0)), 0, 1e-12 / std::abs(z - 1.0));
+        EXPECT_NEAR(std::abs(frequencyResponse(d, f)(0, 0) - T / (z - 1.0)), 0, kExactTol / std::abs(z - 1.0));
     }
 }
 
@@ -94,7 +98,7 @@ TEST(FrequencyResponder, MatchesDenseSolveOnBadlyScaledModels) {
         FrequencyResponder fr(s);
         for (double f : {0.01, 0.3, 7.0, 60.0}) {
             const cd dense = frequencyResponse(s, f)(1, 0);
-            EXPECT_NEAR(std::abs(fr(0, 1, f) - dense) / std::abs(dense), 0, 1e-8) << "seed " << seed << " f " << f;
+            EXPECT_NEAR(std::abs(fr(0, 1, f) - dense) / std::abs(dense), 0, kModalVsDenseTolRel) << "seed " << seed << " f " << f;
         }
     }
 }
@@ -115,7 +119,7 @@ TEST(FrequencyResponder, HessenbergPathForDefectiveMatrices) {
     EXPECT_FALSE(fr.diagonal());
     for (double f : {0.5, 10.0, 40.0}) {
         const cd z = std::exp(cd(0, 2 * M_PI * f * 0.01));
-        EXPECT_NEAR(std::abs(fr(0, 0, f) - 1.0 / ((z - 0.5) * (z - 0.5))), 0, 1e-12);
+        EXPECT_NEAR(std::abs(fr(0, 0, f) - 1.0 / ((z - 0.5) * (z - 0.5))), 0, kExactTol);
     }
 }
 
