@@ -10,6 +10,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/common/yaml_json.hpp"
 #include "controllers/control_config.hpp"
 #include "src/model/parser.hpp"
@@ -31,10 +32,7 @@ constexpr std::size_t kMaxNameLength = 120;
 
 /// A number formatted the way it appears in labels and generated YAML.
 std::string formatNumber(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.12g", v);
-    double back = std::strtod(b, nullptr);
-    return canonicalNumber(back).dump();
+    return canonicalNumber(std::strtod(formatGeneral(v, 12).c_str(), nullptr)).dump();
 }
 
 /// Text of a value in a name: numbers as JSON numbers, booleans on/off.
@@ -673,7 +671,9 @@ void expandGroup(const Group& g, Sweep& sw, std::map<std::string, std::string>& 
         c.parameters = params;
         c.caseJson = canonicalJson(full);
         c.caseYaml = emitYaml(full);
-        const std::string type = c.caseJson.value("type", std::string("tracking"));
+        // A type that is not text (type: [1]) is refused when the case is checked; here it is no scan.
+        const nlohmann::json typeJson = c.caseJson.value("type", nlohmann::json("tracking"));
+        const std::string type = typeJson.is_string() ? typeJson.get<std::string>() : "";
         if (c.caseJson.contains("duration_s") && c.caseJson["duration_s"].is_number())
             c.durationS = c.caseJson["duration_s"].get<double>();
         else c.durationS = (type == "scan" || type == "both") ? 0.0 : 10.0;  // scans: the scan's duration

@@ -15,6 +15,7 @@
 #include "src/sim/case_keys.hpp"
 #include "src/sim/scan_case.hpp"
 #include "src/common/error.hpp"
+#include "src/common/units.hpp"
 #include "support/test_util.hpp"
 
 namespace fs = std::filesystem;
@@ -24,6 +25,8 @@ using boresight::testing::sourcePath;
 using boresight::testing::TempDir;
 
 namespace {
+
+constexpr double kAngleTolRad = 1e-15;  // deg -> rad conversion, a few ulp
 
 const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
 
@@ -191,7 +194,7 @@ TEST(SweepExpansion, BaseFromCaseFileKeepsItsPathsAndDropsItsName) {
     EXPECT_EQ(s.cases[0].name, "s-el20");
     const sim::CaseSpec c = makeCaseSpec(s, s.cases[0]);
     EXPECT_TRUE(fs::equivalent(c.modelPath, kModel)) << c.modelPath;
-    EXPECT_NEAR(c.elevation, 20 * M_PI / 180, 1e-15);
+    EXPECT_NEAR(c.elevation, units::degToRad(20), kAngleTolRad);
 }
 
 TEST(SweepIds, SameParametersSameIdWhateverTheSpelling) {
@@ -304,8 +307,11 @@ TEST(SweepErrors, CaseKeysComeFromTheOneSchema) {
             for (const std::string& child : sim::allExcitationKeys()) paths.push_back(k.name + ".0." + child);
         else paths.push_back(k.name);
         for (const std::string& path : paths) {
-            const std::string msg = errorOf(sweepText("axes:\n  " + path + ": [1]\n"));
-            EXPECT_EQ(msg.find("unknown"), std::string::npos) << path << ": " << msg;
+            // Any value (a number where text belongs too): the values are checked per case, later.
+            for (const char* value : {"1", "x"}) {
+                const std::string msg = errorOf(sweepText("axes:\n  " + path + ": [" + value + "]\n"));
+                EXPECT_EQ(msg.find("unknown"), std::string::npos) << path << ": " << msg;
+            }
         }
     }
     EXPECT_NE(errorOf(sweepText("axes:\n  pose.tilt_deg: [1]\n")).find("unknown key 'tilt_deg'"), std::string::npos);
