@@ -58,7 +58,7 @@ void run(const PreviewArgs& a, const std::map<std::string, bool>& given) {
     if (auto m = root.find("model")) {
         fs::path p(m->asString());
         if (p.is_relative()) p = fs::path(a.casePath).parent_path() / p;
-        const scan::AxisLimits fromModel = sim::axisLimitsFromModel(model::loadModelSpec(p.lexically_normal().string()));
+        const scan::AxisLimits fromModel = sim::axisLimitsFromModel(model::loadModel(p.lexically_normal().string()));
         auto pick = [&](const char* flag, double& dst, double value) {
             if (!given.at(flag)) dst = value;
         };

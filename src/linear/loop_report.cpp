@@ -31,7 +31,7 @@ std::string csvResponse(const std::vector<double>& f, const std::vector<std::com
     ss << "f_hz,magnitude_db,phase_deg\n";
     double prev = 0, offset = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
-        double ph = std::arg(h[i]) * 180 / M_PI + offset;
+        double ph = units::radToDeg(std::arg(h[i])) + offset;
         if (i > 0) {  // unwrap
             while (ph - prev > 180) { ph -= 360; offset -= 360; }
             while (ph - prev < -180) { ph += 360; offset += 360; }
@@ -46,7 +46,7 @@ std::vector<double> unwrappedPhase(const std::vector<std::complex<double>>& h) {
     std::vector<double> out;
     double offset = 0, prev = 0;
     for (std::size_t i = 0; i < h.size(); ++i) {
-        double ph = std::arg(h[i]) * 180 / M_PI + offset;
+        double ph = units::radToDeg(std::arg(h[i])) + offset;
         if (i > 0) {
             while (ph - prev > 180) { ph -= 360; offset -= 360; }
             while (ph - prev < -180) { ph += 360; offset += 360; }
