@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "src/common/format.hpp"
 #include "controllers/control_config.hpp"
 #include "src/campaign/database.hpp"
 #include "src/campaign/folder.hpp"
@@ -22,6 +23,7 @@
 #include "src/common/utc_time.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/loop_analysis.hpp"
+#include "src/linear/loop_report.hpp"
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
 #include "viz/plot.hpp"
@@ -146,11 +148,7 @@ Stat stat(const std::vector<const Rec*>& rs, F get) {
     return s;
 }
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatPrintf(f, v); }
 
 // --- output --------------------------------------------------------------------------
 
@@ -238,29 +236,26 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
         "override set of the campaign's cases.";
     const bool several = structs.size() > 1;
     if (several) t.header.push_back("structure");
-    for (const char* h : {"axis", "EL [deg]", "phase margin [deg]", "gain margin [dB]", "bandwidth [Hz]", "crossover [Hz]"})
-        t.header.push_back(h);
+    for (const char* h : {"axis", "EL [deg]"}) t.header.push_back(h);
+    for (const linear::MarginMetric& m : linear::marginMetrics()) t.header.push_back(m.name + " [" + m.unit + "]");
     for (const std::string& k : order) {
         Structure& s = structs[k];
         try {
             const model::ModelSpec spec = model::loadModel(s.modelPath, s.overrides, "case overrides");
             const control::ControlConfig control = control::loadControlConfig(s.controlPath);
             auto sys = model::buildSystem(spec);
-            for (double el : distinctSorted(s.elevations, kElevationTolDeg)) {
-                linear::ServoPlant plant =
-                    linear::buildServoPlant(*sys, control, {units::degToRad(s.azimuthDeg), units::degToRad(el)});
+            linear::LoopAnalysisOptions lo;
+            lo.points = 10;
+            const linear::MarginsTable margins = linear::calcMarginsTable(
+                *sys, control, distinctSorted(s.elevations, kElevationTolDeg), s.azimuthDeg, lo);
+            for (std::size_t i = 0; i < margins.elevationsDeg.size(); ++i) {
                 for (const char* axis : {"az", "el"}) {
-                    linear::LoopAnalysisOptions lo;
-                    lo.points = 10;
-                    const linear::LoopAnalysis a = linear::analyzeAxisLoop(*sys, plant, control, axis, lo);
                     std::vector<Cell> row;
                     if (several) row.push_back(textCell(s.label));
                     row.push_back(textCell(std::string(axis) == "az" ? "AZ" : "EL"));
-                    row.push_back(numberCell(el, 1));
-                    row.push_back(numberCell(a.margins.phaseMarginDeg, 1));
-                    row.push_back(numberCell(a.margins.gainMarginDb, 1));
-                    row.push_back(numberCell(a.bandwidthHz, 2));
-                    row.push_back(numberCell(a.margins.gainCrossoverHz, 2));
+                    row.push_back(numberCell(margins.elevationsDeg[i], 1));
+                    for (const linear::MarginMetric& m : linear::marginMetrics())
+                        row.push_back(numberCell(m.get(margins.at(axis, i)), m.decimals));
                     t.rows.push_back(row);
                 }
             }
@@ -623,7 +618,7 @@ std::string resultsCsv(const std::vector<CaseRow>& rows) {
     auto opt = [](const std::optional<double>& v) { return v ? Cell{"", *v} : textCell(""); };
     for (const CaseRow& r : rows) {
         std::vector<Cell> row = {textCell(r.id),         textCell(r.name),      textCell(r.group),
-                                 textCell(r.status),     textCell(r.runStatus), numberCell(static_cast<double>(r.attempts), 0),
+                                 textCell(caseStatusName(r.status)),     textCell(r.runStatus), numberCell(static_cast<double>(r.attempts), 0),
                                  textCell(r.caseType),   opt(r.elevationDeg),   opt(r.azimuthDeg),
                                  opt(r.windSpeedMs),     opt(r.windAoaDeg),     textCell(r.scanPattern),
                                  textCell(r.scanFeedforward ? (*r.scanFeedforward ? "true" : "false") : ""),
@@ -658,11 +653,11 @@ std::vector<BudgetPoint> parseBudget(const std::string& text, const std::string&
                 throw std::invalid_argument(item);
             out.push_back(p);
         } catch (const std::exception&) {
-            throw InputError(option, "", "expected SPEED:ALLOCATION pairs with positive numbers, e.g. "
+            throw InputError("", option, "expected SPEED:ALLOCATION pairs with positive numbers, e.g. "
                                          "3.5:0.30,9:2.0,15:5.5 (m/s : arcsec); got '" + item + "'");
         }
     }
-    if (out.empty()) throw InputError(option, "", "no allocations given");
+    if (out.empty()) throw InputError("", option, "no allocations given");
     return out;
 }
 
@@ -684,10 +679,10 @@ ReportResult writeReport(const ReportOptions& o) {
     std::vector<const CaseRow*> failed;
     for (const CaseRow& r : rows) {
         ++res.cases;
-        if (r.status == "done") {
+        if (r.status == CaseStatus::Done) {
             ++res.done;
             recs.push_back(makeRec(r));
-        } else if (r.status == "failed") {
+        } else if (r.status == CaseStatus::Failed) {
             ++res.failed;
             failed.push_back(&r);
         } else {

@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "src/common/format.hpp"
 #include "src/campaign/executor.hpp"
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
@@ -26,14 +27,7 @@ namespace boresight::campaign {
 namespace {
 
 /// Shortest text that reads back as the same double (no 59.99999999999999 for 60).
-std::string num(double v) {
-    char b[40];
-    for (int digits = 6; digits <= 17; ++digits) {
-        std::snprintf(b, sizeof b, "%.*g", digits, v);
-        if (std::strtod(b, nullptr) == v) break;  // strtod: no exception for subnormals
-    }
-    return b;
-}
+std::string num(double v) { return formatShortest(v); }
 
 /// "20, 60 and 90" for prose.
 std::string prose(const std::vector<double>& v) {
@@ -60,17 +54,17 @@ std::string quoted(const std::string& s) {
 /// taken modulo the period (angles: 0 and 360 are the same angle).
 void checkList(const std::vector<double>& v, const std::string& option, double lo, double hi, const char* unit,
                double separation, double period = 0) {
-    if (v.empty()) throw InputError(option, "", "give at least one value");
+    if (v.empty()) throw InputError("", option, "give at least one value");
     for (std::size_t i = 0; i < v.size(); ++i) {
         const double x = v[i];
         if (!std::isfinite(x) || x < lo || x > hi)
-            throw InputError(option, "", num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
+            throw InputError("", option, num(x) + " is out of range: values must lie in [" + num(lo) + ", " + num(hi) +
                                              "] " + unit);
         for (std::size_t k = 0; k < i; ++k) {
             double d = std::fabs(x - v[k]);
             if (period > 0) d = std::fmod(d, period), d = std::min(d, period - d);
             if (d < separation)
-                throw InputError(option, "",
+                throw InputError("", option,
                                  num(x) + " and " + num(v[k]) + " are " +
                                      (d == 0 ? std::string("the same value") + (period > 0 && x != v[k] ? " (modulo " + num(period) + ")" : "")
                                              : "closer than " + num(separation) + " " + unit) +
@@ -81,7 +75,7 @@ void checkList(const std::vector<double>& v, const std::string& option, double l
 
 void checkFinite(double v, const std::string& option, double lo, double hi, const char* unit) {
     if (!std::isfinite(v) || v < lo || v > hi)
-        throw InputError(option, "", num(v) + " is out of range: give a value in [" + num(lo) + ", " + num(hi) + "] " +
+        throw InputError("", option, num(v) + " is out of range: give a value in [" + num(lo) + ", " + num(hi) + "] " +
                                          unit);
 }
 
@@ -92,7 +86,7 @@ std::string absolutePath(const std::string& p, const std::string& option) {
 }
 
 std::string baseHeader(const StudyOptions& s) {
-    if (s.modelPath.empty()) throw InputError("MODEL", "", "give the model file");
+    if (s.modelPath.empty()) throw InputError("", "MODEL", "give the model file");
     std::string t = "  model: " + quoted(absolutePath(s.modelPath, "MODEL")) + "\n";
     if (!s.controlPath.empty()) t += "  control: " + quoted(absolutePath(s.controlPath, "--control")) + "\n";
     return t;
@@ -114,7 +108,7 @@ struct ScanCell {
 std::vector<ScanCell> scanCells(const std::vector<CaseRow>& rows) {
     std::map<std::pair<long long, int>, ScanCell> cells;
     for (const CaseRow& r : rows) {
-        if (r.status != "done" || (r.caseType != "scan" && r.caseType != "both") || !r.elevationDeg) continue;
+        if (r.status != CaseStatus::Done || (r.caseType != "scan" && r.caseType != "both") || !r.elevationDeg) continue;
         const int ff = r.scanFeedforward ? (*r.scanFeedforward ? 1 : 0) : -1;
         ScanCell& c = cells[{std::llround(*r.elevationDeg * 1e6), ff}];
         c.el = *r.elevationDeg;
@@ -156,7 +150,7 @@ std::string ffText(int ff) { return ff < 0 ? "-" : ff ? "on" : "off"; }
 /// Run a study's sweep into OUT/campaign and report into OUT.
 StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, ReportOptions ro,
                      const std::function<void(const std::vector<CaseRow>&, ReportOptions&)>& addLead) {
-    if (s.outDir.empty()) throw InputError("--out", "", "give the output folder");
+    if (s.outDir.empty()) throw InputError("", "--out", "give the output folder");
     const fs::path out = fs::absolute(s.outDir);
     const fs::path cdir = out / "campaign";
     const std::string label = (fs::path(s.outDir) / "campaign" / "sweep.yaml").string();
@@ -240,11 +234,11 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
         used = static_cast<std::size_t>(end - item.c_str());
         while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
         if (!decimal || item.empty() || used != item.size() || !std::isfinite(x))
-            throw InputError(option, "", "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
+            throw InputError("", option, "expected a comma-separated list of numbers, e.g. 20,60,90; got '" + item + "'");
         v.push_back(x);
     }
-    if (v.empty()) throw InputError(option, "", "give at least one value");
-    if (!text.empty() && text.back() == ',') throw InputError(option, "", "a value is missing after the last comma");
+    if (v.empty()) throw InputError("", option, "give at least one value");
+    if (!text.empty() && text.back() == ',') throw InputError("", option, "a value is missing after the last comma");
     return v;
 }
 
@@ -257,13 +251,13 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
         checkFinite(*w.budgetElevationDeg, "--budget-elevation", 0, 90, "deg");
         if (std::none_of(w.elevationsDeg.begin(), w.elevationsDeg.end(),
                          [&](double e) { return std::fabs(e - *w.budgetElevationDeg) <= 0.01; }))
-            throw InputError("--budget-elevation", "",
+            throw InputError("", "--budget-elevation",
                              num(*w.budgetElevationDeg) + " deg is not one of --elevations (" + prose(w.elevationsDeg) +
                                  "): the budget table needs cases there");
     }
-    if (!(w.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (!(w.durationS > 0)) throw InputError("", "--duration", "must be positive (s)");
     if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
-        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
+        throw InputError("", "--settling", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
     std::ostringstream t;
     t << "# Written by `boresight wind sweep`: wind-loaded tracking, elevation x wind speed x angle of attack.\n"
       << "campaign: wind-sweep\n"
@@ -292,9 +286,9 @@ std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o) {
     checkList(o.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
     checkFinite(o.azimuthDeg, "--azimuth", -360, 360, "deg");
     checkFinite(o.plotElevationDeg, "--plot-elevation", 0, 90, "deg");
-    if (o.durationS && !(*o.durationS > 0)) throw InputError("--duration", "", "must be positive (s)");
+    if (o.durationS && !(*o.durationS > 0)) throw InputError("", "--duration", "must be positive (s)");
     if (!(o.settlingS >= 0) || (o.durationS && o.settlingS >= *o.durationS))
-        throw InputError("--settling", "", "must be at least 0 and shorter than --duration (" +
+        throw InputError("", "--settling", "must be at least 0 and shorter than --duration (" +
                                                  num(o.durationS.value_or(0)) + " s)");
     std::ostringstream t;
     t << "# Written by `boresight scan sweep`: the Lissajous-daisy over elevation, feedforward off and on.\n"
@@ -406,7 +400,7 @@ StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o) {
         // Time plots at the elevation nearest the plot elevation.
         const CaseRow* best[2] = {nullptr, nullptr};
         for (const CaseRow& row : rows) {
-            if (row.status != "done" || !row.elevationDeg || !row.scanFeedforward || row.runDir.empty()) continue;
+            if (row.status != CaseStatus::Done || !row.elevationDeg || !row.scanFeedforward || row.runDir.empty()) continue;
             const CaseRow*& b = best[*row.scanFeedforward ? 1 : 0];
             if (!b || std::fabs(*row.elevationDeg - o.plotElevationDeg) < std::fabs(*b->elevationDeg - o.plotElevationDeg))
                 b = &row;

@@ -59,7 +59,7 @@ void run(const PreviewArgs& a, const std::map<std::string, bool>& given) {
     if (auto m = root.find("model")) {
         fs::path p(m->asString());
         if (p.is_relative()) p = fs::path(a.casePath).parent_path() / p;
-        const scan::AxisLimits fromModel = sim::axisLimitsFromModel(model::loadModelSpec(p.lexically_normal().string()));
+        const scan::AxisLimits fromModel = sim::axisLimitsFromModel(model::loadModel(p.lexically_normal().string()));
         auto pick = [&](const char* flag, double& dst, double value) {
             if (!given.at(flag)) dst = value;
         };
@@ -154,7 +154,7 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         resolveStudyArgs(w->study);
         w->scan.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
         if (sweep->count("--duration")) {
-            if (!(w->duration > 0)) throw InputError("--duration", "", "must be a positive number of seconds");
+            if (!(w->duration > 0)) throw InputError("", "--duration", "must be a positive number of seconds");
             w->scan.durationS = w->duration;
         }
         finishStudy(campaign::runScanSweep(w->study.options, w->scan), w->study.options.outDir);
