@@ -12,7 +12,7 @@
 #include "src/common/error.hpp"
 #include "src/linear/discrete_modal.hpp"
 #include "src/linear/modal_plant.hpp"
-#include "src/linear/statespace.hpp"
+#include "src/lti/statespace.hpp"
 
 // Count heap allocations while gCountAllocations is set: malloc is interposed
 // for this test executable (glibc), so every allocation of the process, from
@@ -66,10 +66,10 @@ SecondOrderPlant syntheticPlant(int n, bool rigidMode, bool classicalDamping, un
 }
 
 /// The whole plant as a continuous first-order system, state (p, p').
-StateSpace fullStateSpace(const SecondOrderPlant& p) {
+lti::StateSpace fullStateSpace(const SecondOrderPlant& p) {
     const int n = p.dofs();
     const Eigen::MatrixXd Minv = p.M.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
-    StateSpace s;
+    lti::StateSpace s;
     s.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
     s.A.topRightCorner(n, n).setIdentity();
     s.A.bottomLeftCorner(n, n) = -Minv * p.K;
@@ -103,7 +103,7 @@ TEST(DiscreteModal, PerModeUpdateEqualsTheMatrixExponentialOfTheFullSystem) {
         EXPECT_EQ(rigidModes, rigid ? 1 : 0);
         EXPECT_LT(modal.maxDampingCoupling, 1e-10) << "classical damping is diagonal in the modes";
 
-        const StateSpace full = discretizeZoh(fullStateSpace(p), T);
+        const lti::StateSpace full = lti::discretizeZoh(fullStateSpace(p), T);
         const DiscreteModalModel discrete = discretizeModal(modal, T);
         // One period from arbitrary states (p, p') = (Phi eta, Phi eta').
         std::mt19937 rng(17);
