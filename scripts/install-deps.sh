@@ -13,6 +13,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   ffmpeg gnuplot-nox
   libnlopt-cxx-dev
+  libspectra-dev python3-numpy python3-h5py
   ffmpeg gnuplot-nox libfreetype-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
 )

@@ -103,6 +103,12 @@ const DriveInfo& BuiltSystem::requireDrive(const std::string& axis) const {
     return *d;
 }
 
+const SuperelementInfo& BuiltSystem::superelement(const std::string& name) const {
+    for (const auto& s : superelements)
+        if (s.name == name) return s;
+    throw InputError(spec_.file, "", "the model has no <bs:superelement name=\"" + name + "\">");
+}
+
 double BuiltSystem::totalMass() const {
     double m = 0;
     for (const auto& b : bodies) m += b.mass;
@@ -204,6 +210,27 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
             linkMass[b.child].add(0.5 * e.nodeMass, XE.p(), Re * (0.5 * e.nodeInertia) * ~Re);
         }
     }
+    // Superelements: realise each against the reference link's own inertia,
+    // then add the rigid share it leaves on the link (docs/model-format.md).
+    for (const auto& se : spec.superelements) {
+        if (!se.reduced) throw RunError("superelement '" + se.name + "' was not reduced (call reduceSuperelements)");
+        SuperelementInfo info;
+        info.name = se.name;
+        info.link = se.link;
+        info.X_LF = se.X_LS * Transform(se.reduced->p_SF);
+        info.reduced = *se.reduced;
+        const SimTK::MassProperties own_F = linkMass[se.link].get().calcTransformedMassProps(info.X_LF);
+        const std::string w = "line " + std::to_string(se.line) + ": <bs:superelement name=\"" + se.name + "\">";
+        info.realisation = realiseSuperelement(*se.reduced, se.dampingRatio, own_F, se.link == spec.rootLink,
+                                               se.external ? se.dataPath : spec.file, w);
+        const SuperelementRealisation& r = info.realisation;
+        const Mat33 R_LF = info.X_LF.R().asMat33();
+        const Vec3 c = r.shareCom_F;
+        const Mat33 Jc = r.shareInertia_F - r.shareMass * ((~c * c) * Mat33(1) - c * ~c);
+        linkMass[se.link].add(r.shareMass, info.X_LF * c, R_LF * Jc * ~R_LF);
+        bs.superelements.push_back(std::move(info));
+    }
+
     auto linkBodyInfo = [&](const std::string& name) {
         SimTK::MassProperties mp = linkMass[name].get();
         return SimTK::Body::Rigid(mp);
@@ -374,6 +401,24 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
         frameSprings.push_back(f);
     }
 
+    // Mode bodies of superelements on their reference links.
+    for (auto& info : bs.superelements) {
+        MobilizedBody& ref = matter.updMobilizedBody(bs.linkBodies.at(info.link));
+        info.reference = ref.getMobilizedBodyIndex();
+        for (std::size_t j = 0; j < info.realisation.modes.size(); ++j) {
+            const ModeBody& mbSpec = info.realisation.modes[j];
+            SimTK::Body body = SimTK::Body::Rigid(mbSpec.massProps_A);
+            const Transform X_PA = info.X_LF * mbSpec.X_FA;
+            MobilizedBody mb;
+            if (mbSpec.slider) mb = MobilizedBody::Slider(ref, X_PA, body, Transform());
+            else mb = MobilizedBody::Screw(ref, X_PA, body, Transform(), mbSpec.pitch);
+            info.modeBodies.push_back(mb.getMobilizedBodyIndex());
+            bs.elasticMobilizers.push_back(mb.getMobilizedBodyIndex());
+            addBody(info.name + "/mode" + std::to_string(j + 1), BodyKind::SuperelementMode, info.name, mb,
+                    mbSpec.massProps_A.getMass());
+        }
+    }
+
     // Node layout of every beam (for distributed loads and drawing).
     for (const auto& b : spec.beams) {
         BeamLayout lay;
@@ -386,6 +431,8 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
 
     SimTK::Force::Custom(bs.forces, new CompliantElements(matter, std::move(mobilitySprings), std::move(frameSprings),
                                                           std::move(gearSprings)));
+    if (!bs.superelements.empty())
+        SimTK::Force::Custom(bs.forces, new SuperelementForces(matter, bs.superelements));
     if (options.gravity) SimTK::Force::UniformGravity(bs.forces, matter, Vec3(0, 0, -kStandardGravity));
 
     for (const auto& ext : options.extensions) ext(bs);

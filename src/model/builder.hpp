@@ -16,6 +16,10 @@
 //                               mobilizer, or as a compliant force if the child
 //                               already has a tree parent)
 //   bs:closure               -> compliant 6x6 force between two frames
+//   bs:superelement          -> its rigid mass on the reference link plus one
+//                               "mode body" per internal coordinate on a 1-DOF
+//                               Screw/Slider mobilizer from the reference link;
+//                               modal stiffness/damping by SuperelementForces
 // All springs and dampers are evaluated by one Force::Custom (CompliantElements).
 #include <Simbody.h>
 
@@ -26,17 +30,18 @@
 #include <vector>
 
 #include "src/model/spec.hpp"
+#include "src/model/superelement_force.hpp"
 
 namespace boresight::model {
 
 inline constexpr double kStandardGravity = 9.80665;  // m/s^2
 
-enum class BodyKind { Link, BeamNode, Motor };
+enum class BodyKind { Link, BeamNode, Motor, SuperelementMode };
 
 struct BodyInfo {
-    std::string name;       // link name, "beam/nodeK" or "joint/motor"
+    std::string name;       // link name, "beam/nodeK", "joint/motor" or "superelement/modeK"
     BodyKind kind = BodyKind::Link;
-    std::string link;       // for links: the link; for nodes: the beam
+    std::string link;       // for links: the link; for nodes: the beam; for modes: the superelement
     SimTK::MobilizedBodyIndex mobod;
     double mass = 0;        // including lumped beam mass, kg
 };
@@ -92,6 +97,9 @@ public:
     std::map<std::string, SimTK::MobilizedBodyIndex> linkBodies;
     std::vector<DriveInfo> drives;
     std::vector<BeamLayout> beams;
+    /// Realised superelements (docs/model-format.md, bs:superelement).
+    std::vector<SuperelementInfo> superelements;
+    const SuperelementInfo& superelement(const std::string& name) const;
     /// Mobilizers that carry elastic deformation: compliant joints and beam
     /// elements (drive twist is q_rotor/N - q_load). Everything else is
     /// rigid-body motion.

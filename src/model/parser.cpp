@@ -19,6 +19,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/model/craig_bampton.hpp"
 #include "src/model/xml_util.hpp"
 
 namespace fs = std::filesystem;
@@ -131,12 +132,35 @@ void applyOverrides(const Doc& doc, TiXmlElement* root, const std::vector<Overri
             if (!id) id = el->Attribute("link");
             if (!id) id = "";
             if (fnmatch(pattern.c_str(), id, 0) != 0) continue;
-            TiXmlElement* target = el;
-            for (std::size_t i = 1; i < parts.size() && target; ++i) target = target->FirstChildElement(parts[i]);
-            if (!target)
+            // Child segments: CHILD (first such child) or CHILD[NAME] (every
+            // child whose name matches, e.g. bs:superelement[bus]/beam[rib_*]).
+            std::vector<TiXmlElement*> targets{el};
+            for (std::size_t i = 1; i < parts.size(); ++i) {
+                std::string ctag = parts[i], cpat;
+                const auto clb = ctag.find('[');
+                if (clb != std::string::npos) {
+                    if (ctag.back() != ']')
+                        throw InputError(doc.file, "override '" + ov.path + "'", "unbalanced [ ] in '" + parts[i] + "'");
+                    cpat = ctag.substr(clb + 1, ctag.size() - clb - 2);
+                    ctag = ctag.substr(0, clb);
+                }
+                std::vector<TiXmlElement*> next;
+                for (TiXmlElement* t : targets) {
+                    if (cpat.empty()) {
+                        if (TiXmlElement* c = t->FirstChildElement(ctag)) next.push_back(c);
+                        continue;
+                    }
+                    for (TiXmlElement* c = t->FirstChildElement(ctag); c; c = c->NextSiblingElement(ctag)) {
+                        const char* cid = c->Attribute("name");
+                        if (cid && fnmatch(cpat.c_str(), cid, 0) == 0) next.push_back(c);
+                    }
+                }
+                targets = next;
+            }
+            if (targets.empty())
                 throw InputError(doc.file, "override '" + ov.path + "'",
                                  "element " + xml::describe(el) + " has no child path matching the override");
-            target->SetAttribute(attr, ov.value);
+            for (TiXmlElement* target : targets) target->SetAttribute(attr, ov.value);
             ++matched;
         }
         if (matched == 0)
@@ -263,12 +287,13 @@ private:
                                       xml::requireString(doc_, c, "link"), el});
             } else if (tag.compare(0, 3, "bs:") == 0) {
                 static const std::set<std::string> known = {"bs:beam",  "bs:compliance", "bs:closure",
-                                                            "bs:drive", "bs:encoder",    "bs:optics", "bs:aero"};
+                                                            "bs:drive", "bs:encoder",    "bs:optics", "bs:aero",
+                                                            "bs:superelement"};
                 if (!known.count(tag))
                     xml::fail(doc_, el, "unknown extension element <" + tag +
                                             "> (known: bs:beam, bs:compliance, bs:closure, bs:drive, "
-                                            "bs:encoder, bs:optics, bs:aero)");
-                if (tag == "bs:beam" || tag == "bs:closure") {
+                                            "bs:encoder, bs:optics, bs:aero, bs:superelement)");
+                if (tag == "bs:beam" || tag == "bs:closure" || tag == "bs:superelement") {
                     std::string name = xml::requireString(doc_, el, "name");
                     if (extNames_.count(name))
                         xml::fail(doc_, el, "duplicate name '" + name + "' (first at line " +
@@ -563,6 +588,7 @@ private:
             else if (tag == "bs:drive") attachDrive(el, driveEls);
             else if (tag == "bs:encoder") encoderEls_.push_back(el);
             else if (tag == "bs:optics") parseOptics(el);
+            else if (tag == "bs:superelement") spec_.superelements.push_back(parseSuperelement(el));
             else if (tag == "bs:aero") {
                 spec_.aero.push_back(parseAero(el));
                 aeroEls.push_back(el);
@@ -680,6 +706,99 @@ private:
             b.X_EC = parseOrigin(doc_, co);
         }
         return b;
+    }
+
+    SuperelementSpec parseSuperelement(const TiXmlElement* el) {
+        xml::checkAttributes(doc_, el, {"name", "link"});
+        xml::checkChildren(doc_, el, {"origin", "interface", "modes", "damping", "node", "beam", "output", "data"});
+        SuperelementSpec se;
+        se.line = el->Row();
+        se.name = xml::requireString(doc_, el, "name");
+        se.link = xml::requireString(doc_, el, "link");
+        const std::string what = "superelement '" + se.name + "': ";
+        if (!linkEls_.count(se.link)) xml::fail(doc_, el, what + "unknown interface link '" + se.link + "'");
+        se.X_LS = parseOrigin(doc_, xml::child(el, "origin"));
+        const TiXmlElement* data = xml::child(el, "data");
+        se.external = data != nullptr;
+        if (const TiXmlElement* d = xml::child(el, "damping")) {
+            xml::checkAttributes(doc_, d, {"ratio"});
+            se.dampingRatio = xml::requireNumber(doc_, d, "ratio");
+            se.dampingGiven = true;
+            if (se.dampingRatio < 0) xml::fail(doc_, d, what + "damping ratio must be >= 0");
+        }
+        for (const TiXmlElement* o = el->FirstChildElement("output"); o; o = o->NextSiblingElement("output")) {
+            xml::checkAttributes(doc_, o, {"name", "node", "point"});
+            SeOutputSpec out;
+            out.line = o->Row();
+            out.name = xml::requireString(doc_, o, "name");
+            out.node = xml::optString(o, se.external ? "point" : "node", out.name);
+            for (const auto& prev : se.outputs)
+                if (prev.name == out.name) xml::fail(doc_, o, what + "duplicate output '" + out.name + "'");
+            se.outputs.push_back(out);
+        }
+        if (se.external) {
+            for (const char* tag : {"node", "beam", "modes"})
+                if (xml::child(el, tag))
+                    xml::fail(doc_, xml::child(el, tag), what + "<" + tag + "> belongs to an inline mesh; this "
+                                                           "superelement reads its matrices from <data>");
+            xml::checkAttributes(doc_, data, {"file"});
+            se.dataFile = xml::requireString(doc_, data, "file");
+            fs::path p(se.dataFile);
+            se.dataPath = (p.is_absolute() ? p : fs::path(baseDir_) / p).lexically_normal().string();
+            if (const TiXmlElement* itf = xml::child(el, "interface")) se.interfaceLine = itf->Row();
+            return se;
+        }
+        const TiXmlElement* itf = xml::requireChild(doc_, el, "interface");
+        xml::checkAttributes(doc_, itf, {"node"});
+        se.interfaceNode = xml::requireString(doc_, itf, "node");
+        se.interfaceLine = itf->Row();
+        const TiXmlElement* modes = xml::requireChild(doc_, el, "modes");
+        xml::checkAttributes(doc_, modes, {"count", "cutoff"});
+        se.modeCount = xml::optInt(doc_, modes, "count", 0);
+        se.cutoffHz = xml::optNumber(doc_, modes, "cutoff", 0.0);
+        if (se.modeCount < 0 || se.cutoffHz < 0 || (se.modeCount == 0 && se.cutoffHz == 0))
+            xml::fail(doc_, modes, what + "give count > 0 and/or cutoff > 0 (Hz)");
+        for (const TiXmlElement* n = el->FirstChildElement("node"); n; n = n->NextSiblingElement("node")) {
+            xml::checkAttributes(doc_, n, {"name", "xyz"});
+            SeNodeSpec node;
+            node.line = n->Row();
+            node.name = xml::requireString(doc_, n, "name");
+            auto v = xml::requireNumbers(doc_, n, "xyz", 3);
+            node.p_S = SimTK::Vec3(v[0], v[1], v[2]);
+            se.nodes.push_back(node);
+        }
+        for (const TiXmlElement* b = el->FirstChildElement("beam"); b; b = b->NextSiblingElement("beam")) {
+            xml::checkAttributes(doc_, b, {"name", "from", "to", "up"});
+            xml::checkChildren(doc_, b, {"section", "material", "added_mass"});
+            SeBeamSpec e;
+            e.line = b->Row();
+            e.name = xml::requireString(doc_, b, "name");
+            e.from = xml::requireString(doc_, b, "from");
+            e.to = xml::requireString(doc_, b, "to");
+            if (xml::hasAttr(b, "up")) {
+                auto u = xml::requireNumbers(doc_, b, "up", 3);
+                e.up = SimTK::Vec3(u[0], u[1], u[2]);
+            }
+            const TiXmlElement* sec = xml::requireChild(doc_, b, "section");
+            xml::checkAttributes(doc_, sec, {"area", "iy", "iz", "j", "shear_y", "shear_z"});
+            e.area = xml::requireNumber(doc_, sec, "area");
+            e.iy = xml::requireNumber(doc_, sec, "iy");
+            e.iz = xml::requireNumber(doc_, sec, "iz");
+            e.j = xml::requireNumber(doc_, sec, "j");
+            e.shearY = xml::optNumber(doc_, sec, "shear_y", 5.0 / 6.0);
+            e.shearZ = xml::optNumber(doc_, sec, "shear_z", 5.0 / 6.0);
+            const TiXmlElement* mat = xml::requireChild(doc_, b, "material");
+            xml::checkAttributes(doc_, mat, {"young", "shear", "density"});
+            e.young = xml::requireNumber(doc_, mat, "young");
+            e.shear = xml::requireNumber(doc_, mat, "shear");
+            e.density = xml::requireNumber(doc_, mat, "density");
+            if (const TiXmlElement* am = xml::child(b, "added_mass")) {
+                xml::checkAttributes(doc_, am, {"per_length"});
+                e.addedMassPerLength = xml::requireNumber(doc_, am, "per_length");
+            }
+            se.beams.push_back(e);
+        }
+        return se;
     }
 
     ClosureSpec parseClosure(const TiXmlElement* el) {
@@ -898,6 +1017,7 @@ ModelSpec loadModelSpecFromString(const std::string& xmlText, const std::string&
     Parser parser(label, baseDir, options);
     ModelSpec spec = parser.parse(xmlText);
     validateSpec(spec, options.inertia);
+    reduceSuperelements(spec);  // Craig-Bampton reduction or HDF5 data, at load time
     return spec;
 }
 

@@ -11,6 +11,8 @@
 // (tx, ty, tz, rx, ry, rz) in the files and in this spec.
 #include <SimTKcommon.h>
 
+#include "src/model/superelement_spec.hpp"
+
 #include <map>
 #include <optional>
 #include <string>
@@ -195,6 +197,7 @@ struct ModelSpec {
     std::vector<ClosureSpec> closures;
     OpticsSpec optics;
     std::vector<AeroSpec> aero;
+    std::vector<SuperelementSpec> superelements;
 
     const LinkSpec* findLink(const std::string& name) const;
     const JointSpec* findJoint(const std::string& name) const;
