@@ -30,9 +30,18 @@ void writeStringAttr(H5::H5Object& obj, const char* name, const std::string& val
     a.write(st, value.c_str());
 }
 
+/// True if every component of an absolute path exists (H5Lexists fails on a
+/// missing intermediate group).
+bool exists(H5::H5File& f, const std::string& path) {
+    std::size_t pos = 0;
+    while ((pos = path.find('/', pos + 1)) != std::string::npos)
+        if (!f.nameExists(path.substr(0, pos))) return false;
+    return f.nameExists(path);
+}
+
 RowMatrix readMatrix(H5::H5File& f, const std::string& name, const std::string& path, const std::string& where,
                      int expectRank) {
-    if (!f.nameExists(name)) throw InputError(path, where, "missing dataset " + name);
+    if (!exists(f, name)) throw InputError(path, where, "missing dataset " + name);
     H5::DataSet ds = f.openDataSet(name);
     H5::DataSpace sp = ds.getSpace();
     const int rank = sp.getSimpleExtentNdims();
@@ -78,11 +87,11 @@ ReducedSuperelement readSuperelementHdf5(const std::string& path, const std::str
         const RowMatrix p = readMatrix(f, "/interface/position", path, where, 1);
         if (p.rows() != 3) throw InputError(path, where, "/interface/position must have 3 entries");
         r.p_SF = SimTK::Vec3(p(0), p(1), p(2));
-        if (f.nameExists("/modes/damping_ratio")) r.dampingRatio = readMatrix(f, "/modes/damping_ratio", path, where, 1).col(0);
-        if (f.nameExists("/outputs")) {
+        if (exists(f, "/modes/damping_ratio")) r.dampingRatio = readMatrix(f, "/modes/damping_ratio", path, where, 1).col(0);
+        if (exists(f, "/outputs")) {
             const RowMatrix pos = readMatrix(f, "/outputs/position", path, where, 2);
             r.outputT = readMatrix(f, "/outputs/transformation", path, where, 2);
-            if (!f.nameExists("/outputs/names")) throw InputError(path, where, "missing dataset /outputs/names");
+            if (!exists(f, "/outputs/names")) throw InputError(path, where, "missing dataset /outputs/names");
             H5::DataSet ds = f.openDataSet("/outputs/names");
             hsize_t n = 0;
             ds.getSpace().getSimpleExtentDims(&n);

@@ -88,6 +88,8 @@ void validateSpec(const ModelSpec& spec, InertiaCheck inertiaMode) {
         }
     }
 
+    for (const auto& se : spec.superelements) beamMassAt[se.link] += 1.0;  // a superelement carries mass
+
     for (const auto& l : spec.links) {
         if (l.hasInertial) {
             checkInertia(spec, l, inertiaMode);

@@ -301,18 +301,20 @@ std::string hubModel(const std::string& hubInertial, bool superelement) {
 
 std::string hubInertial(double mass, double izz) {
     std::ostringstream ss;
-    ss << "<inertial><mass value=\"" << mass << "\"/><inertia ixx=\"" << izz / 2 << "\" iyy=\"" << izz / 2
+    ss << "<inertial><mass value=\"" << mass << "\"/><inertia ixx=\"" << izz << "\" iyy=\"" << izz
        << "\" izz=\"" << izz << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
     return ss.str();
 }
 
 TEST(Superelement, ModesCoupledToAMovingReference) {
-    // Hub mass and inertia about z 10x and 1x the beam's (m, m L^2 / 3 about
-    // the root): the coupled bending modes lie between pinned-free and clamped.
+    // Hub mass and inertia 50x, 10x and 1x the beam's (m, m L^2 / 3 about the
+    // root): the coupled bending modes lie between pinned-free and clamped.
+    // Exact realisation (coupling scale 1) needs a hub heavy enough to carry
+    // M_rr (1 - s); the lighter hubs are measured and reported only.
     constexpr double kCoupledTol = 0.01;
     const double m = kRho * kA * kL;
     const double beamIzz = m * kL * kL / 3;
-    for (double factor : {10.0, 1.0}) {
+    for (double factor : {50.0, 10.0, 1.0}) {
         const double hubMass = factor * m;
         const std::string inertial = hubInertial(hubMass, factor * beamIzz);
         ModelSpec se = loadModelSpecFromString(hubModel(inertial, true), "hub-se", ".");
@@ -326,8 +328,10 @@ TEST(Superelement, ModesCoupledToAMovingReference) {
         for (int k = 1; k <= 4; ++k)
             std::cout << "[ measured ]   mode " << k + 1 << ": superelement " << fa[k] << " Hz, bs:beam(40) " << fb[k]
                       << " Hz (" << 100 * (fa[k] / fb[k] - 1) << " %)\n";
-        if (scale == 1.0)
+        if (factor == 50.0) {
+            EXPECT_EQ(scale, 1.0);
             for (int k = 1; k <= 3; ++k) EXPECT_NEAR(fa[k] / fb[k], 1.0, kCoupledTol) << "mode " << k + 1;
+        }
     }
 }
 
