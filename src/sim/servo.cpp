@@ -40,7 +40,13 @@ double RunState::command(int k, long j) const {
 }
 
 void RunStateSlot::allocate(SimTK::State& s) const {
-    index_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<RunState>());
+    // Changing the run state invalidates no stage by itself: it changes only
+    // at events, where the applied drive torque is continuous (the lag starts
+    // from the torque applied at that instant), so what the state has cached
+    // at the event time stays valid and the integrator need not restart.
+    // Where a torque does jump (an axis without lag), handleEvent invalidates
+    // the dynamics itself.
+    index_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Report, new SimTK::Value<RunState>());
 }
 
 const RunState& RunStateSlot::get(const SimTK::State& s) const {
@@ -155,6 +161,9 @@ void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTe
         }
         if (su.observer && !su.observer(s, kSample, cmd, tau)) shouldTerminate = true;
     }
+    // Without a lag the applied torque jumps with its input: the cached
+    // dynamics of this instant are stale.
+    if (su.lag[0] <= 0 || su.lag[1] <= 0) s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
 
 }  // namespace boresight::sim

@@ -99,7 +99,10 @@ public:
     explicit RunStateSlot(const SimTK::Subsystem& subsystem) : subsystem_(subsystem) {}
     void allocate(SimTK::State& s) const;
     const RunState& get(const SimTK::State& s) const;
-    RunState& upd(SimTK::State& s) const;  // invalidates Stage::Dynamics
+    /// Writable run state. Invalidates no stage (see allocate()): callers that
+    /// change what the forces of the current instant see must invalidate the
+    /// dynamics themselves.
+    RunState& upd(SimTK::State& s) const;
 
 private:
     const SimTK::Subsystem& subsystem_;
