@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "viz/plot.hpp"
 
@@ -16,13 +17,7 @@ using units::radToDeg;
 
 namespace {
 
-std::string num(double v, int precision = 4) {
-    std::ostringstream ss;
-    ss.setf(std::ios::fixed);
-    ss.precision(precision);
-    ss << v;
-    return ss.str();
-}
+std::string num(double v, int precision = 4) { return formatFixed(v, precision); }
 
 /// Plot text: gnuplot's enhanced mode would read '_' as a subscript.
 std::string plotText(std::string s) {

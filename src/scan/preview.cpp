@@ -10,6 +10,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "src/common/yaml_util.hpp"
 
@@ -21,13 +22,7 @@ using units::radToDeg;
 
 namespace {
 
-std::string num(double v, int precision = 4) {
-    std::ostringstream ss;
-    ss.setf(std::ios::fixed);
-    ss.precision(precision);
-    ss << v;
-    return ss.str();
-}
+std::string num(double v, int precision = 4) { return formatFixed(v, precision); }
 
 }  // namespace
 
