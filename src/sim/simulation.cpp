@@ -103,7 +103,6 @@ struct Run::Impl {
     std::chrono::steady_clock::time_point wall0;
     double wallBefore = 0;   // wall time of the part of the run before a resume
     long stepsBefore = 0, rejectedBefore = 0;
-    bool finished = false;
     bool freshIntegrator = false;  // just initialised: the next chunk needs no restart
 
     explicit Impl(const PreparedCase& pc) : p(pc), tel(*pc.telescope), sys(tel.built()) {
@@ -367,7 +366,6 @@ struct Run::Impl {
         result.control = {stats(2), stats(3)};
         result.residual = {stats(4), stats(5)};
         result.wallS = wallNow();
-        finished = true;
         return std::move(result);
     }
 
