@@ -10,10 +10,16 @@
 //     wind-load station of the model's bs:aero elements, 6 inputs each).
 //  3. What the reduction keeps and drops: modes, truncated modes, the
 //     damping coupling left out (diagonal modal damping).
+//  4. The modal solver on a case file (default cases/wind-el20-9ms.yaml,
+//     `boresight run --solver modal` without writing the run directory):
+//     the one-off linearisation, and the real-time factor of the run
+//     excluding it (controllers, wind loads, recording, statistics); and the
+//     nonlinear solver on the same case for --nonlinear-s simulated seconds
+//     (0 skips it), for the ratio on the same machine.
 //
 // Usage (from the repository root): build/bench/bench_modal [--model FILE]
 //        [--control FILE] [--elevation-deg EL] [--cutoff-hz F] [--sim-s S]
-//        [--repeat R]
+//        [--repeat R] [--case FILE] [--nonlinear-s S]
 // The stepping is repeated R times (default 3) and the fastest is reported.
 #include <CLI/CLI.hpp>
 #include <time.h>
@@ -33,6 +39,7 @@
 #include "src/linear/modal_plant.hpp"
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
+#include "src/sim/run_case.hpp"
 
 #include "bench/machine.hpp"
 
@@ -77,12 +84,16 @@ int main(int argc, char** argv) {
     std::string controlPath = std::string(BORESIGHT_SOURCE_DIR) + "/models/atlast50/control.yaml";
     double elevationDeg = 20, cutoffHz = 40, simS = 1000;
     int repeat = 3;
+    std::string casePath = std::string(BORESIGHT_SOURCE_DIR) + "/cases/wind-el20-9ms.yaml";
+    double nonlinearS = 30;
     app.add_option("--model", modelPath, "model file");
     app.add_option("--control", controlPath, "control file (sample rate)");
     app.add_option("--elevation-deg", elevationDeg, "pose elevation");
     app.add_option("--cutoff-hz", cutoffHz, "modal cut-off");
     app.add_option("--sim-s", simS, "simulated seconds per stepping run");
     app.add_option("--repeat", repeat, "stepping runs (fastest reported)");
+    app.add_option("--case", casePath, "case file for the modal solver (part 4)");
+    app.add_option("--nonlinear-s", nonlinearS, "simulated seconds of the nonlinear run of the case (0: skip)");
     CLI11_PARSE(app, argc, argv);
 
     std::printf("machine: %s, load average %s\n", cpuModel().c_str(), loadAverage().c_str());
@@ -149,8 +160,45 @@ int main(int argc, char** argv) {
                 1.0 / T, steps, best, perSimS, 1e6 * best / steps, 1.0 / perSimS, checksum);
     std::printf("stepper CPU time: %.4f s (%.3g us per step), real-time factor on CPU time %.0f\n", bestCpu,
                 1e6 * bestCpu / steps, simS / bestCpu);
+
+    // 4. The modal solver on a case.
+    const sim::CaseSpec c = sim::loadCase(casePath);
+    double bestRtf = 0, bestCpuRtf = 0, linS = 0, simulated = 0;
+    for (int r = 0; r < repeat; ++r) {
+        sim::PrepareOptions po;
+        po.solver = sim::Solver::Modal;
+        const sim::PreparedCase pc = sim::prepareCase(c, po);
+        const double c0 = cpuSeconds();
+        const sim::RunResult res = sim::simulate(pc);
+        const double cpu = cpuSeconds() - c0;
+        if (!res.ok()) {
+            std::printf("modal run failed: %s\n", res.error.c_str());
+            return 1;
+        }
+        simulated = res.simulatedS;
+        const double rtf = res.simulatedS / (res.wallS - res.modal.linearizeS);
+        if (rtf > bestRtf) {
+            bestRtf = rtf;
+            linS = res.modal.linearizeS;
+        }
+        bestCpuRtf = std::max(bestCpuRtf, res.simulatedS / (cpu - res.modal.linearizeS));
+    }
+    std::printf("modal solver on %s: %.0f s simulated; linearisation (equilibrium, M/D/K, aero damping, reduction, "
+                "discretisation) %.3f s; real-time factor excluding it %.0f (on CPU time %.0f)\n",
+                casePath.c_str(), simulated, linS, bestRtf, bestCpuRtf);
+    if (nonlinearS > 0) {
+        sim::PrepareOptions po;
+        po.solver = sim::Solver::Nonlinear;
+        po.durationS = nonlinearS;
+        const sim::PreparedCase pc = sim::prepareCase(c, po);
+        const sim::RunResult res = sim::simulate(pc);
+        std::printf("nonlinear solver on the same case: %.0f s simulated in %.2f s, real-time factor %.1f; modal / "
+                    "nonlinear %.0fx\n",
+                    res.simulatedS, res.wallS, res.simulatedS / res.wallS, bestRtf / (res.simulatedS / res.wallS));
+    }
     std::printf("command: build/bench/bench_modal --model %s --control %s --elevation-deg %g --cutoff-hz %g "
-                "--sim-s %g --repeat %d\n",
-                modelPath.c_str(), controlPath.c_str(), elevationDeg, cutoffHz, simS, repeat);
+                "--sim-s %g --repeat %d --case %s --nonlinear-s %g\n",
+                modelPath.c_str(), controlPath.c_str(), elevationDeg, cutoffHz, simS, repeat, casePath.c_str(),
+                nonlinearS);
     return 0;
 }

@@ -28,6 +28,46 @@ void interpolateCoefficients(const model::AeroSpec& a, double angle, double* out
     for (std::size_t k = 0; k < a.c.size(); ++k) out[k] = a.c[k][i] + f * (a.c[k][i + 1] - a.c[k][i]);
 }
 
+Vec3 calcMemberSegmentForce(const model::AeroSpec& a, const Vec3& p0, const Vec3& p1, const Vec3& v, double rho) {
+    const Vec3 axis = p1 - p0;
+    const double len = axis.norm();
+    if (!(len > 0)) return Vec3(0);
+    const Vec3 tt = axis / len;
+    const Vec3 vn = v - (~v * tt) * tt;
+    return 0.5 * rho * a.dragCoefficient * a.width * len * vn.norm() * vn;
+}
+
+void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, const Vec3& v, double rho, Vec3& force,
+                     Vec3& torque) {
+    force = Vec3(0);
+    torque = Vec3(0);
+    const double speed = v.norm();
+    if (!(speed > 1e-9)) return;
+    const double q = 0.5 * rho * speed * speed;
+    const Vec3 dir = v / speed;
+    if (a.kind == model::AeroKind::Drag) {
+        force = q * a.area * a.dragCoefficient * dir;
+    } else if (a.kind == model::AeroKind::Dish) {
+        const Vec3 x = R_GA.col(0).asVec3();
+        const double cosTheta = std::max(-1.0, std::min(1.0, -(~dir * x)));
+        const double theta = std::acos(cosTheta);
+        Vec3 n = dir - (~dir * x) * x;
+        const double nn = n.norm();
+        n = nn > 1e-12 ? n / nn : Vec3(0);
+        double c[kMaxAeroCoefficients];
+        interpolateCoefficients(a, theta, c);
+        force = q * a.area * (c[0] * x + c[1] * n);
+        torque = q * a.area * a.length * c[2] * SimTK::cross(x, n);
+    } else {
+        const Vec3 dA = ~R_GA * dir;
+        const double beta = std::atan2(-dA[1], -dA[0]);
+        double c[kMaxAeroCoefficients];
+        interpolateCoefficients(a, beta, c);
+        force = R_GA * (q * a.area * Vec3(c[0], c[1], c[2]));
+        torque = R_GA * (q * a.area * a.length * Vec3(c[3], c[4], c[5]));
+    }
+}
+
 AeroForce::AeroForce(const model::BuiltSystem& sys, std::shared_ptr<const WindField> wind, const AeroSettings& settings)
     : sys_(sys), fixedWind_(std::move(wind)) {
     fixed_.wind = fixedWind_.get();
@@ -76,16 +116,11 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
                 const SimTK::MobilizedBody& b1 = sys_.matter.getMobilizedBody(nodes[k + 1].body);
                 const Vec3 p0 = b0.findStationLocationInGround(s, nodes[k].station);
                 const Vec3 p1 = b1.findStationLocationInGround(s, nodes[k + 1].station);
-                const Vec3 axis = p1 - p0;
-                const double len = axis.norm();
-                if (!(len > 0)) continue;
-                const Vec3 tt = axis / len;
                 Vec3 v = wind.velocity(0.5 * (p0 + p1), t);
                 if (settings.relativeVelocity)
                     v -= 0.5 * (b0.findStationVelocityInGround(s, nodes[k].station) +
                                 b1.findStationVelocityInGround(s, nodes[k + 1].station));
-                const Vec3 vn = v - (~v * tt) * tt;
-                const Vec3 f = 0.5 * rho * a.dragCoefficient * a.width * len * vn.norm() * vn;
+                const Vec3 f = calcMemberSegmentForce(a, p0, p1, v, rho);
                 b0.applyForceToBodyPoint(s, nodes[k].station, 0.5 * f, F);
                 b1.applyForceToBodyPoint(s, nodes[k + 1].station, 0.5 * f, F);
             }
@@ -95,32 +130,8 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
         const SimTK::Transform X_GA = mb.getBodyTransform(s) * e.X_BA;
         Vec3 v = wind.velocity(X_GA.p(), t);
         if (settings.relativeVelocity) v -= mb.findStationVelocityInGround(s, e.X_BA.p());
-        const double speed = v.norm();
-        if (!(speed > 1e-9)) continue;
-        const double q = 0.5 * rho * speed * speed;
-        const Vec3 dir = v / speed;
         Vec3 force(0), torque(0);
-        if (a.kind == model::AeroKind::Drag) {
-            force = q * a.area * a.dragCoefficient * dir;
-        } else if (a.kind == model::AeroKind::Dish) {
-            const Vec3 x = X_GA.R().col(0).asVec3();
-            const double cosTheta = std::max(-1.0, std::min(1.0, -(~dir * x)));
-            const double theta = std::acos(cosTheta);
-            Vec3 n = dir - (~dir * x) * x;
-            const double nn = n.norm();
-            n = nn > 1e-12 ? n / nn : Vec3(0);
-            double c[kMaxAeroCoefficients];
-            interpolateCoefficients(a, theta, c);
-            force = q * a.area * (c[0] * x + c[1] * n);
-            torque = q * a.area * a.length * c[2] * SimTK::cross(x, n);
-        } else {
-            const Vec3 dA = ~X_GA.R() * dir;
-            const double beta = std::atan2(-dA[1], -dA[0]);
-            double c[kMaxAeroCoefficients];
-            interpolateCoefficients(a, beta, c);
-            force = X_GA.R() * (q * a.area * Vec3(c[0], c[1], c[2]));
-            torque = X_GA.R() * (q * a.area * a.length * Vec3(c[3], c[4], c[5]));
-        }
+        calcElementLoad(a, X_GA.R(), v, rho, force, torque);
         mb.applyForceToBodyPoint(s, e.X_BA.p(), force, F);
         mb.applyBodyTorque(s, torque, F);
     }

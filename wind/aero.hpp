@@ -39,6 +39,17 @@ std::vector<double> interpolateCoefficients(const model::AeroSpec& a, double ang
 /// Same into `out` (a.c.size() <= kMaxAeroCoefficients values), no allocation.
 void interpolateCoefficients(const model::AeroSpec& a, double angle, double* out);
 
+/// Load of a link element (dish, bluff, drag) for the air velocity v (site
+/// frame, relative to the element's reference point) with the aero frame at
+/// orientation R_GA: the force at the reference point and the moment (site
+/// frame, N and N m). Allocates nothing.
+void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, const SimTK::Vec3& v, double rho,
+                     SimTK::Vec3& force, SimTK::Vec3& torque);
+/// Cross-flow drag (N, site frame) of a member segment from p0 to p1 for the
+/// relative air velocity v at its midpoint; half acts on each end node.
+SimTK::Vec3 calcMemberSegmentForce(const model::AeroSpec& a, const SimTK::Vec3& p0, const SimTK::Vec3& p1,
+                                   const SimTK::Vec3& v, double rho);
+
 /// The wind that loads the structure at a state, and how: a run keeps it in
 /// its per-run data so that one built system serves many runs.
 struct AeroInput {

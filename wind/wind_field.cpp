@@ -9,17 +9,19 @@ namespace boresight::wind {
 SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
     : series_(std::move(series)), s_(settings) {
     if (series_.size() < 2) throw RunError("wind series has fewer than two samples");
-    double su = 0, sv = 0;
+    double su = 0, sv = 0, sw = 0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < series_.size(); ++i) {
         if (!std::isfinite(series_.u[i]) || !std::isfinite(series_.v[i]) || !std::isfinite(series_.w[i]))
             throw RunError("wind series has missing samples; select a gap-free block");
         su += series_.u[i];
         sv += series_.v[i];
+        sw += series_.w[i];
         ++n;
     }
     su /= n;
     sv /= n;
+    meanVertical_ = sw / n;
     meanSpeed_ = std::hypot(su, sv);
     if (!(meanSpeed_ > 1e-6)) {
         // No mean direction: keep the axes as they are, point the gust delays along x.
@@ -48,6 +50,12 @@ SimTK::Vec3 SeriesWind::velocity(const SimTK::Vec3& p, double t) const {
         scale *= x * x * (3 - 2 * x);
     }
     return scale * v;
+}
+
+SimTK::Vec3 SeriesWind::meanVelocity(const SimTK::Vec3& p) const {
+    const double z = std::max(1.0, p[2] - s_.groundZ);
+    const double scale = std::pow(z / s_.referenceHeightM, s_.shearExponent);
+    return scale * (meanSpeed_ * meanDir_ + SimTK::Vec3(0, 0, meanVertical_));
 }
 
 }  // namespace boresight::wind

@@ -13,6 +13,10 @@ class WindField {
 public:
     virtual ~WindField() = default;
     virtual SimTK::Vec3 velocity(const SimTK::Vec3& p_G, double t) const = 0;
+    /// Mean air velocity at a point (m/s, site frame): the time average the
+    /// fluctuations are taken about, after any fade-in (linear models
+    /// linearise the aerodynamic damping about it).
+    virtual SimTK::Vec3 meanVelocity(const SimTK::Vec3& p_G) const = 0;
 };
 
 /// The same velocity everywhere, always (tests, steady cases).
@@ -20,6 +24,7 @@ class UniformWind : public WindField {
 public:
     explicit UniformWind(const SimTK::Vec3& v) : v_(v) {}
     SimTK::Vec3 velocity(const SimTK::Vec3&, double) const override { return v_; }
+    SimTK::Vec3 meanVelocity(const SimTK::Vec3&) const override { return v_; }
 
 private:
     SimTK::Vec3 v_;
@@ -47,6 +52,9 @@ class SeriesWind : public WindField {
 public:
     SeriesWind(WindSeries series, const SeriesWindSettings& settings);
     SimTK::Vec3 velocity(const SimTK::Vec3& p_G, double t) const override;
+    /// Mean horizontal speed along meanDirection() and mean vertical speed,
+    /// scaled to the height of p_G by the shear law.
+    SimTK::Vec3 meanVelocity(const SimTK::Vec3& p_G) const override;
     double meanSpeed() const { return meanSpeed_; }
     const SimTK::Vec3& meanDirection() const { return meanDir_; }  // unit, where the air moves
     const WindSeries& series() const { return series_; }
@@ -56,6 +64,7 @@ private:
     SeriesWindSettings s_;
     double rotation_ = 0;     // applied to the horizontal components
     double meanSpeed_ = 0;
+    double meanVertical_ = 0;
     SimTK::Vec3 meanDir_{1, 0, 0};
 };
 

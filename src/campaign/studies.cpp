@@ -89,6 +89,12 @@ std::string baseHeader(const StudyOptions& s) {
     if (s.modelPath.empty()) throw InputError("", "MODEL", "give the model file");
     std::string t = "  model: " + quoted(absolutePath(s.modelPath, "MODEL")) + "\n";
     if (!s.controlPath.empty()) t += "  control: " + quoted(absolutePath(s.controlPath, "--control")) + "\n";
+    if (!s.solver.empty()) {
+        sim::Solver solver;
+        if (!sim::parseSolverName(s.solver, solver))
+            throw InputError("", "--solver", "must be nonlinear or modal, got '" + s.solver + "'");
+        t += "  solver: " + s.solver + "\n";
+    }
     return t;
 }
 
@@ -283,6 +289,10 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
 }
 
 std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o) {
+    if (s.solver == "modal")
+        throw InputError("", "--solver",
+                         "the modal solver is linear about one pose, and a scan moves the axes through large angles: "
+                         "scan sweeps run with the nonlinear solver (docs/modal.md, \"Validity\")");
     checkList(o.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
     checkFinite(o.azimuthDeg, "--azimuth", -360, 360, "deg");
     checkFinite(o.plotElevationDeg, "--plot-elevation", 0, 90, "deg");

@@ -26,6 +26,7 @@ struct StudyOptions {
     bool prune = false;             ///< allow replacing the cases of an earlier, different sweep in OUT/campaign
     bool plots = true;
     bool margins = false;           ///< add the control-characteristics table (linearised model per elevation)
+    std::string solver;             ///< --solver: "" (the case default, nonlinear), "nonlinear" or "modal"
 };
 
 struct WindSweepOptions {

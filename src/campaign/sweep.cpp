@@ -826,4 +826,25 @@ void resolveScanDurations(Sweep& sweep) {
     }
 }
 
+void setCaseSolver(Sweep& sw, const std::string& solver) {
+    sim::Solver parsed;
+    if (!sim::parseSolverName(solver, parsed))
+        throw InputError("", "--solver", "must be nonlinear or modal, got '" + solver + "'");
+    std::map<std::string, std::string> seen;
+    for (SweepCase& c : sw.cases) {
+        YAML::Node node = YAML::Load(c.caseYaml);
+        node["solver"] = solver;
+        c.caseJson = canonicalJson(node);
+        c.caseYaml = emitYaml(node);
+        c.id = caseId(c.caseJson, sw.dir);
+        auto [it, fresh] = seen.emplace(c.id, c.name);
+        if (!fresh)
+            throw InputError("", "--solver", "cases '" + it->second + "' and '" + c.name + "' become the same case with solver " +
+                                                 solver + " (the sweep varies the solver: drop --solver)");
+    }
+    // The stored sweep text says how its cases were made.
+    sw.text = "# boresight campaign --solver " + solver + ": every case's solver set to " + solver + "\n" + sw.text;
+    sw.sha256 = sha256String(sw.text);
+}
+
 }  // namespace boresight::campaign

@@ -108,4 +108,9 @@ void resolveScanDurations(Sweep& sweep);
 /// Value of a dotted key path in a case ("pose.elevation_deg"), or null.
 nlohmann::json findKeyPath(const nlohmann::json& caseJson, const std::string& path);
 
+/// `campaign --solver`: set the solver key of every expanded case (ids and
+/// YAML follow), and record it in the sweep's text. InputError naming
+/// --solver for an unknown solver, or if two cases become the same.
+void setCaseSolver(Sweep& sweep, const std::string& solver);
+
 }  // namespace boresight::campaign

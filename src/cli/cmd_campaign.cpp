@@ -29,7 +29,7 @@ namespace {
 using namespace boresight::campaign;
 
 struct CampaignArgs {
-    std::string sweep, out, shard, json;
+    std::string sweep, out, shard, json, solver;
     int workers = 0, maxAttempts = 3;
     double rtf = 0, calibrateS = 0, caseTimeoutS = 0;
     bool dryRun = false, prune = false, quiet = false, noMpi = false;
@@ -174,6 +174,7 @@ void runCommand(const CampaignArgs& a) {
         if (a.sweep.empty()) throw InputError("campaign", "", "give a sweep file (or a subcommand: report, merge, status)");
         if (!a.shard.empty()) o.shard = parseShard(a.shard);
         Sweep sw = loadSweep(a.sweep);
+        if (!a.solver.empty()) setCaseSolver(sw, a.solver);
         resolveScanDurations(sw);  // scan cases without duration_s: the scan's duration, for estimates and shards
         if (a.dryRun) {
             if (session) {
@@ -275,6 +276,9 @@ CommandRegistrar reg(60, [](CLI::App& app) {
                   "Delete database rows and run directories of cases that are no longer in the sweep");
     cmd->add_flag("--quiet", a->quiet, "No line per finished case; only the first and last lines");
     cmd->add_flag("--no-mpi", a->noMpi, "Do not use MPI even if started by mpirun");
+    cmd->add_option("--solver", a->solver,
+                    "Set every case's solver: nonlinear or modal (docs/modal.md; the modal solver refuses scan "
+                    "cases, which then fail their check)");
     cmd->add_option("--json", a->json, "With --dry-run: also write the case list and estimate as JSON ('-' = stdout)");
     cmd->require_subcommand(0, 1);
     cmd->callback([a, cmd]() {

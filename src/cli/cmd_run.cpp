@@ -21,6 +21,7 @@ struct RunArgs {
     std::string casePath, out;
     double duration = 0;
     bool durationGiven = false;
+    std::string solver;
     bool quiet = false;
 };
 
@@ -28,6 +29,12 @@ void run(const RunArgs& a) {
     const sim::CaseSpec c = sim::loadCase(a.casePath);
     sim::PrepareOptions po;
     if (a.durationGiven) po.durationS = a.duration;
+    if (!a.solver.empty()) {
+        sim::Solver sv;
+        if (!sim::parseSolverName(a.solver, sv))
+            throw InputError("", "--solver", "must be nonlinear or modal, got '" + a.solver + "'");
+        po.solver = sv;
+    }
     const std::string out = a.out.empty() ? (fs::path("runs") / c.name).string() : a.out;
     sim::checkRunDirectory(out, a.out.empty() ? "run directory" : "--out");
     Progress progress(c.name, a.quiet);
@@ -71,6 +78,9 @@ CommandRegistrar reg(40, [](CLI::App& app) {
     cmd->add_option("--out", args->out, "Run directory (default: runs/<case name>); replaced when the run completes");
     CLI::Option* duration =
         cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0; checked with the case)");
+    cmd->add_option("--solver", args->solver,
+                    "Override the case's solver: nonlinear (the multibody model in time) or modal (the linear modal "
+                    "model at the case's pose, tracking cases only; docs/modal.md)");
     cmd->add_flag("--quiet", args->quiet, "No progress bar; only the final line");
     cmd->callback([args, duration]() {
         args->durationGiven = duration->count() > 0;

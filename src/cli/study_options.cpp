@@ -28,6 +28,9 @@ void addStudyOptions(CLI::App& cmd, StudyArgs& a, const std::string& defaultElev
                  "Add the control-characteristics table (phase/gain margin and bandwidth per axis and elevation, "
                  "from the linearised model)");
     cmd.add_flag("--no-plots", a.noPlots, "Tables only, no plots (gnuplot not needed)");
+    cmd.add_option("--solver", a.options.solver,
+                   "Solver of every case: nonlinear (default) or modal (the linear modal model at each case's pose, "
+                   "100-1000x faster; tracking cases only; docs/modal.md)");
 }
 
 void resolveStudyArgs(StudyArgs& a) { a.options.plots = !a.noPlots; }

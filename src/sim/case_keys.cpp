@@ -16,6 +16,8 @@ const std::vector<CaseKey>& caseKeys() {
         {"settling_s", CaseKeyKind::Value, {}},
         {"output", CaseKeyKind::Section, {"rate_hz", "frames_hz"}},
         {"integrator", CaseKeyKind::Section, {"method", "accuracy", "max_step_s"}},
+        {"solver", CaseKeyKind::Value, {}},
+        {"modal", CaseKeyKind::Section, {"cutoff_hz"}},
         {"seed", CaseKeyKind::Value, {}},
         {"excitation", CaseKeyKind::Entries, {}},
         {"wind", CaseKeyKind::Open, {}},

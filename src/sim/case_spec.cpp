@@ -67,6 +67,15 @@ const char* caseTypeName(CaseType t) {
     return "?";
 }
 
+const char* solverName(Solver s) { return s == Solver::Modal ? "modal" : "nonlinear"; }
+
+bool parseSolverName(const std::string& name, Solver& out) {
+    if (name == "nonlinear") out = Solver::Nonlinear;
+    else if (name == "modal") out = Solver::Modal;
+    else return false;
+    return true;
+}
+
 CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
     root.rejectUnknownKeys(caseKeyNames());
     CaseSpec c;
@@ -119,6 +128,14 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
                                   "' (rk3, rk-merson, rk-feldberg, semi-explicit-euler2, verlet, cpodes)");
         c.integrator.accuracy = in->getDoubleIn("accuracy", c.integrator.accuracy, 1e-14, 1.0);
         c.integrator.maxStepS = in->getDoubleIn("max_step_s", 0.0, 0.0, 10.0);
+    }
+    if (auto sv = root.find("solver")) {
+        const std::string name = sv->asString();
+        if (!parseSolverName(name, c.solver)) sv->fail("solver must be nonlinear or modal, got '" + name + "'");
+    }
+    if (auto md = root.find("modal")) {
+        md->rejectUnknownKeys(caseSectionKeys("modal"));
+        c.modal.cutoffHz = md->getDoubleIn("cutoff_hz", c.modal.cutoffHz, 1e-3, 1e6);
     }
     {
         const long long seed = root.getInt("seed", 1);

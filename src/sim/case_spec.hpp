@@ -28,6 +28,20 @@ struct IntegratorSettings {
     double maxStepS = 0;           // 0: the control sample period
 };
 
+/// Which solver runs the case (docs/modal.md).
+enum class Solver {
+    Nonlinear,   // the multibody model integrated in time (Simbody)
+    Modal        // the linear modal model at the case's equilibrium, discretised exactly per mode
+};
+/// "nonlinear" / "modal" (case files, summary.json).
+const char* solverName(Solver s);
+/// Solver of a name; false if unknown.
+bool parseSolverName(const std::string& name, Solver& out);
+
+struct ModalSettings {
+    double cutoffHz = 40;          // modes below are kept, the rest enter by their static correction
+};
+
 struct OutputSettings {
     double rateHz = 0;             // time-series rate; 0 = control sample rate
     double framesHz = 25;          // body coordinates for rendering; 0 = none
@@ -44,6 +58,8 @@ struct CaseSpec {
     double settlingS = 0;
     OutputSettings output;
     IntegratorSettings integrator;
+    Solver solver = Solver::Nonlinear;
+    ModalSettings modal;
     unsigned long long seed = 1;
     std::vector<Excitation> excitations;
     std::optional<YamlNode> wind, scan;   // sections parsed by their modules

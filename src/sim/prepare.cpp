@@ -149,6 +149,11 @@ void compile(PreparedCase& p, const CaseSpec& c, control::ControlConfig control,
                              "not longer than the case's settling window (settling_s " + num(cs.settlingS) + " s)");
     }
     checkControllerBounds(control, c.controlPath);
+    if (opt.solver) cs.solver = *opt.solver;
+    if (cs.solver == Solver::Modal && c.scan)
+        throw InputError(opt.solver ? "" : c.file, opt.solver ? "--solver" : "solver",
+                         "the modal solver is linear about one pose, and a scan moves the axes through large angles: "
+                         "scan cases run with the nonlinear solver (docs/modal.md, \"Validity\")");
 
     if (c.scan) {
         p.scan = makeScanCase(cs, spec);

@@ -61,6 +61,8 @@ struct PrepareOptions {
     /// --duration of `boresight run`: replaces the case's duration_s; its
     /// refusals name the option.
     std::optional<double> durationS;
+    /// --solver: replaces the case's solver.
+    std::optional<Solver> solver;
     ModelCache* cache = nullptr;   // optional: reuse models, controller files and systems
 };
 

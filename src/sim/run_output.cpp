@@ -66,6 +66,7 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
     j["case"] = c.name;
     j["type"] = caseTypeName(c.type);
     j["status"] = runStatusName(r.status);
+    j["solver"] = solverName(r.solver);
     j["error"] = r.error.empty() ? nlohmann::json() : nlohmann::json(r.error);
     j["warnings"] = r.warnings;
     // Degrees as given (60, not 59.99999999999999 after deg -> rad -> deg).
@@ -84,6 +85,19 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
     j["integrator"] = {{"settings", r.integratorDescription},
                        {"steps", r.integratorSteps},
                        {"rejected_steps", r.integratorRejected}};
+    if (r.solver == Solver::Modal) {
+        const ModalRunInfo& m = r.modal;
+        j["modal"] = {{"cutoff_hz", m.cutoffHz},
+                      {"modes", m.modes},
+                      {"rigid_body_modes", m.rigidBodyModes},
+                      {"truncated_modes", m.truncatedModes},
+                      {"highest_kept_hz", m.highestKeptHz},
+                      {"lowest_truncated_hz", m.lowestTruncatedHz > 0 ? nlohmann::json(m.lowestTruncatedHz)
+                                                                      : nlohmann::json()},
+                      {"load_stations", m.loadStations},
+                      {"max_eigenvalue_shift", m.maxEigenvalueShift},
+                      {"linearize_s", m.linearizeS}};
+    }
     j["seed"] = c.seed;
     if (!r.windDescription.empty())
         j["wind"] = {{"description", r.windDescription}, {"rms_speed_ms", r.windRmsSpeedMs}};
@@ -98,6 +112,7 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
         writeAttr(file, "boresight_version", std::string(kVersion) + " (" + kGitCommit + ")");
         writeAttr(file, "case", c.name);
         writeAttr(file, "status", std::string(runStatusName(r.status)));
+        writeAttr(file, "solver", std::string(solverName(r.solver)));
         H5::Group ts = file.createGroup("/timeseries");
         const Recording& rec = r.recording;
         for (std::size_t i = 0; i < rec.names.size(); ++i) writeVector(ts, rec.names[i], rec.channels[i], rec.units[i]);

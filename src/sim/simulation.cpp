@@ -9,6 +9,8 @@
 #include "src/linear/mechanics.hpp"
 #include "src/linear/servo_model.hpp"
 #include "src/pointing/optics.hpp"
+#include "src/sim/modal_run.hpp"
+#include "src/sim/run_recorder.hpp"
 
 namespace boresight::sim {
 
@@ -21,10 +23,6 @@ const std::vector<double>& Recording::channel(const std::string& name) const {
 const char* runStatusName(RunStatus s) { return s == RunStatus::Ok ? "ok" : "diverged"; }
 
 namespace {
-
-// Divergence thresholds: far outside anything a working servo produces.
-constexpr double kRunawayAxisError = 0.1;   // rad (5.7 deg) between command and encoder
-constexpr double kRunawayPointing = 0.05;   // rad (2.9 deg) line of sight off the command
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const IntegratorSettings& in, const SimTK::MultibodySystem& sys,
                                                   double samplePeriod, std::string& description) {
@@ -77,14 +75,6 @@ std::string fastestBody(const model::BuiltSystem& sys, const SimTK::State& s) {
     return ss.str();
 }
 
-const std::vector<std::string> kChannelNames = {
-    "t",         "az_cmd",        "el_cmd",        "az_enc",    "el_enc", "az_motor_rate",
-    "el_motor_rate", "az_torque_cmd", "el_torque_cmd", "az_torque", "el_torque", "pe_xel",
-    "pe_el",     "ctrl_xel",      "ctrl_el",       "res_xel",   "res_el"};
-const std::vector<std::string> kChannelUnits = {"s",   "rad", "rad", "rad", "rad", "rad/s", "rad/s", "N m", "N m",
-                                                "N m", "N m", "rad", "rad", "rad", "rad",   "rad",   "rad"};
-constexpr std::size_t kChannels = 17;
-
 }  // namespace
 
 struct Run::Impl {
@@ -92,11 +82,8 @@ struct Run::Impl {
     const TelescopeSystem& tel;
     const model::BuiltSystem& sys;
     RunSetup setup;
-    RunResult result;
-    // The pointing statistics use every control sample, whatever the output
-    // rate: t and the six pointing channels at the full rate.
-    std::vector<double> statT;
-    std::array<std::vector<double>, 6> statX;
+    RunRecorder recorder;
+    RunResult& result;
     std::string divergence;
     std::unique_ptr<SimTK::Integrator> integ;
     std::unique_ptr<SimTK::TimeStepper> ts;
@@ -105,32 +92,11 @@ struct Run::Impl {
     long stepsBefore = 0, rejectedBefore = 0;
     bool freshIntegrator = false;  // just initialised: the next chunk needs no restart
 
-    explicit Impl(const PreparedCase& pc) : p(pc), tel(*pc.telescope), sys(tel.built()) {
+    explicit Impl(const PreparedCase& pc)
+        : p(pc), tel(*pc.telescope), sys(tel.built()), setup(makeRunSetup(pc)),
+          recorder(pc, sys.defaultState().getNQ()), result(recorder.result()) {
         wall0 = std::chrono::steady_clock::now();
-        makeSetup();
-    }
-
-    /// The run's immutable data; controllers with placeholder inertias (the
-    /// axis inertias for the feedforward need the equilibrium).
-    void makeSetup() {
-        const control::ControlConfig& control = *p.control;
-        setup.samplePeriod = control.samplePeriod();
-        setup.lag = {control.az.lagS, control.el.lagS};
-        setup.setDelays({control.az.delayS, control.el.delayS});
-        setup.controllers = {linear::makeController(sys, control, "az", 0.0),
-                             linear::makeController(sys, control, "el", 0.0)};
-        setup.commands = p.commands;
-        for (const auto& e : p.spec.excitations) {
-            if (e.kind != Excitation::Kind::TorqueStep) continue;
-            setup.torqueSteps.push_back({sys.linkBodies.at(e.link),
-                                         SimTK::Vec3(e.axisVector[0], e.axisVector[1], e.axisVector[2]), e.amplitude,
-                                         e.timeS});
-            setup.markers.push_back(e.timeS);
-        }
-        std::sort(setup.markers.begin(), setup.markers.end());
         if (p.wind) {
-            setup.aero.wind = p.wind->field.get();
-            setup.aero.settings = p.wind->aero;
             result.windDescription = p.wind->description;
             result.windRmsSpeedMs = p.wind->rmsSpeedMs;
         }
@@ -138,99 +104,34 @@ struct Run::Impl {
                                 const std::array<double, 2>& tau) { return observe(s, k, cmd, tau); };
     }
 
-    void reserve() {
-        const PreparedCase& pc = p;
-        const double fs = 1.0 / setup.samplePeriod;
-        Recording& rec = result.recording;
-        rec.names = kChannelNames;
-        rec.units = kChannelUnits;
-        rec.channels.assign(kChannels, {});
-        const std::size_t n = static_cast<std::size_t>(std::max(0.0, pc.spec.durationS - pc.spec.settlingS) * fs) + 2;
-        statT.reserve(n);
-        for (auto& v : statX) v.reserve(n);
-        const std::size_t expected = static_cast<std::size_t>(pc.spec.durationS * fs / pc.outputEvery) + 2;
-        for (auto& ch : rec.channels) ch.reserve(expected);
-        rec.frameNq = sys.defaultState().getNQ();
-        if (pc.frameEvery > 0) {
-            const std::size_t frames = static_cast<std::size_t>(pc.spec.durationS * fs / pc.frameEvery) + 2;
-            rec.frameTime.reserve(frames);
-            rec.frameQ.reserve(frames * static_cast<std::size_t>(rec.frameNq));
-        }
-    }
-
     /// Per-sample recording; allocates nothing unless the run diverges.
     bool observe(const SimTK::State& s, long k, const AxisCommands& cmd, const std::array<double, 2>& tau) {
         const RunState& rs = tel.runState().get(s);
         const model::DriveInfo& dAz = sys.requireDrive("az");
         const model::DriveInfo& dEl = sys.requireDrive("el");
-        const bool record = k % p.outputEvery == 0;
-        const bool frame = p.frameEvery > 0 && k % p.frameEvery == 0;
-        const double T = setup.samplePeriod;
-        const double t = s.getTime();
-        const double azEnc = sys.encoderAngle(s, dAz), elEnc = sys.encoderAngle(s, dEl);
+        SampleValues v;
+        v.t = s.getTime();
+        v.cmd = cmd;
+        v.encoder = {sys.encoderAngle(s, dAz), sys.encoderAngle(s, dEl)};
         std::string why = describeNonFinite(sys, s);
-        pointing::SkyOffset pe;
         if (why.empty()) {
             try {
                 const pointing::ChiefRay ray = pointing::traceChiefRay(sys, tel.optics(), s);
-                pe = pointing::pointingError(ray.direction, cmd.position[0], cmd.position[1]);
+                v.pe = pointing::pointingError(ray.direction, cmd.position[0], cmd.position[1]);
             } catch (const RunError& e) {
                 why = e.what();
             }
         }
-        if (why.empty()) {
-            const double eAz = azEnc - cmd.position[0], eEl = elEnc - cmd.position[1];
-            if (std::abs(eAz) > kRunawayAxisError || std::abs(eEl) > kRunawayAxisError ||
-                std::hypot(pe.xel, pe.el) > kRunawayPointing) {
-                std::ostringstream ss;
-                if (std::abs(eAz) > kRunawayAxisError)
-                    ss << "azimuth runaway: encoder " << units::radToDeg(eAz) << " deg from the command ("
-                       << fastestBody(sys, s) << ")";
-                else if (std::abs(eEl) > kRunawayAxisError)
-                    ss << "elevation runaway: encoder " << units::radToDeg(eEl) << " deg from the command ("
-                       << fastestBody(sys, s) << ")";
-                else
-                    ss << "line of sight runaway: " << units::radToDeg(std::hypot(pe.xel, pe.el))
-                       << " deg off the command (" << fastestBody(sys, s) << ")";
-                why = ss.str();
-            }
-        }
-        const double ctrlXel = (azEnc - cmd.position[0]) * std::cos(cmd.position[1]);
-        const double ctrlEl = elEnc - cmd.position[1];
-        if (why.empty() && t >= p.spec.settlingS - 1e-9 * T) {
-            statT.push_back(t);
-            const double x[6] = {pe.xel, pe.el, ctrlXel, ctrlEl, pe.xel - ctrlXel, pe.el - ctrlEl};
-            for (int i = 0; i < 6; ++i) statX[i].push_back(x[i]);
-        }
-        if (record || !why.empty()) {
-            const double vals[kChannels] = {t,
-                                            cmd.position[0],
-                                            cmd.position[1],
-                                            azEnc,
-                                            elEnc,
-                                            sys.motorRate(s, dAz),
-                                            sys.motorRate(s, dEl),
-                                            tau[0],
-                                            tau[1],
-                                            rs.applied(0, t),
-                                            rs.applied(1, t),
-                                            pe.xel,
-                                            pe.el,
-                                            ctrlXel,
-                                            ctrlEl,
-                                            pe.xel - ctrlXel,
-                                            pe.el - ctrlEl};
-            for (std::size_t i = 0; i < kChannels; ++i) result.recording.channels[i].push_back(vals[i]);
-        }
-        if (frame) {
-            Recording& rec = result.recording;
-            rec.frameTime.push_back(t);
-            const SimTK::Vector& q = s.getQ();
-            rec.frameQ.insert(rec.frameQ.end(), &q[0], &q[0] + q.size());
-        }
+        if (why.empty() && !RunRecorder::runawayReason(v).empty())
+            why = RunRecorder::runawayReason(v, fastestBody(sys, s));
+        v.motorRate = {sys.motorRate(s, dAz), sys.motorRate(s, dEl)};
+        v.torqueCommand = tau;
+        v.torque = {rs.applied(0, v.t), rs.applied(1, v.t)};
+        recorder.record(k, v, !why.empty());
+        if (recorder.wantsFrame(k)) recorder.addFrame(v.t, &s.getQ()[0]);
         if (!why.empty()) {
             std::ostringstream ss;
-            ss << "diverged at t = " << t << " s: " << why;
+            ss << "diverged at t = " << v.t << " s: " << why;
             divergence = ss.str();
             return false;
         }
@@ -358,15 +259,8 @@ struct Run::Impl {
             result.status = RunStatus::Diverged;
             result.error = divergence;
         }
-        // --- Statistics over the window after settling ----------------------
-        result.statsStart = p.spec.settlingS;
-        result.statsEnd = statT.empty() ? p.spec.settlingS : statT.back();
-        auto stats = [&](int i) { return computeStats(statT, statX[i], result.statsStart, result.statsEnd); };
-        result.total = {stats(0), stats(1)};
-        result.control = {stats(2), stats(3)};
-        result.residual = {stats(4), stats(5)};
         result.wallS = wallNow();
-        return std::move(result);
+        return recorder.finish();
     }
 
     std::array<double, 2> inertias() const {
@@ -374,26 +268,48 @@ struct Run::Impl {
     }
 };
 
+RunSetup makeRunSetup(const PreparedCase& p) {
+    const model::BuiltSystem& sys = p.telescope->built();
+    const control::ControlConfig& control = *p.control;
+    RunSetup setup;
+    setup.samplePeriod = control.samplePeriod();
+    setup.lag = {control.az.lagS, control.el.lagS};
+    setup.setDelays({control.az.delayS, control.el.delayS});
+    setup.controllers = {linear::makeController(sys, control, "az", 0.0),
+                         linear::makeController(sys, control, "el", 0.0)};
+    setup.commands = p.commands;
+    for (const auto& e : p.spec.excitations) {
+        if (e.kind != Excitation::Kind::TorqueStep) continue;
+        setup.torqueSteps.push_back({sys.linkBodies.at(e.link),
+                                     SimTK::Vec3(e.axisVector[0], e.axisVector[1], e.axisVector[2]), e.amplitude,
+                                     e.timeS});
+        setup.markers.push_back(e.timeS);
+    }
+    std::sort(setup.markers.begin(), setup.markers.end());
+    if (p.wind) {
+        setup.aero.wind = p.wind->field.get();
+        setup.aero.settings = p.wind->aero;
+    }
+    return setup;
+}
+
 Run::Run(const PreparedCase& p) : impl_(std::make_unique<Impl>(p)) {
-    impl_->reserve();
     const SimTK::State s = impl_->start();
     impl_->initIntegrator(s, 0.0);
 }
 
 Run::Run(const PreparedCase& p, const RunSnapshot& saved) : impl_(std::make_unique<Impl>(p)) {
     Impl& r = *impl_;
-    r.reserve();
     // The recording so far, into the reserved storage.
     const RunResult& part = saved.partial;
-    for (std::size_t i = 0; i < kChannels; ++i)
+    for (std::size_t i = 0; i < part.recording.channels.size(); ++i)
         r.result.recording.channels[i].insert(r.result.recording.channels[i].end(),
                                               part.recording.channels[i].begin(), part.recording.channels[i].end());
     r.result.recording.frameTime.insert(r.result.recording.frameTime.end(), part.recording.frameTime.begin(),
                                         part.recording.frameTime.end());
     r.result.recording.frameQ.insert(r.result.recording.frameQ.end(), part.recording.frameQ.begin(),
                                      part.recording.frameQ.end());
-    r.statT.insert(r.statT.end(), saved.statT.begin(), saved.statT.end());
-    for (int i = 0; i < 6; ++i) r.statX[i].insert(r.statX[i].end(), saved.statX[i].begin(), saved.statX[i].end());
+    r.recorder.appendStats(saved.statT, saved.statX);
     r.result.holdingTorque = part.holdingTorque;
     r.result.initialPeXel = part.initialPeXel;
     r.result.initialPeEl = part.initialPeEl;
@@ -425,8 +341,8 @@ RunSnapshot Run::snapshot() const {
     snap.partial.error = r.divergence;
     snap.partial.integratorSteps = r.stepsBefore + r.integ->getNumStepsTaken();
     snap.partial.integratorRejected = r.rejectedBefore + r.integ->getNumErrorTestFailures();
-    snap.statT = r.statT;
-    snap.statX = r.statX;
+    snap.statT = r.recorder.statT();
+    snap.statX = r.recorder.statX();
     snap.nextStepSize = r.integ->getPredictedNextStepSize();
     snap.inertia = r.inertias();
     snap.wallS = r.wallNow();
@@ -442,6 +358,7 @@ RunResult simulate(const CaseSpec& c, const model::ModelSpec& spec, const contro
 }
 
 RunResult simulate(const PreparedCase& p, const ProgressCallback& progress) {
+    if (p.spec.solver == Solver::Modal) return simulateModal(p, progress);
     Run run(p);
     run.advanceTo(p.spec.durationS, progress);
     return run.finish();

@@ -45,8 +45,20 @@ enum class RunStatus {
 /// "ok" / "diverged" (summary.json, campaign database).
 const char* runStatusName(RunStatus s);
 
+/// What the modal solver's linear model kept and cost (docs/modal.md).
+struct ModalRunInfo {
+    double cutoffHz = 0;
+    int modes = 0, rigidBodyModes = 0, truncatedModes = 0;
+    double highestKeptHz = 0, lowestTruncatedHz = 0;   // 0: none
+    int loadStations = 0;                  // wind-load and torque-step stations (6 inputs each)
+    double maxEigenvalueShift = 0;         // from the dropped modal damping coupling
+    double linearizeS = 0;                 // wall time of equilibrium + linearisation + reduction + discretisation
+};
+
 struct RunResult {
     RunStatus status = RunStatus::Ok;
+    Solver solver = Solver::Nonlinear;
+    ModalRunInfo modal;                          // solver == Modal only
     std::string error;                           // for diverged: what, when, where
     Recording recording;
     PointingStats total, control, residual;      // rad
@@ -77,6 +89,11 @@ struct RunSnapshot {
     std::array<double, 2> inertia{{0, 0}};       // feedforward axis inertias of the run, kg m^2
     double wallS = 0;
 };
+
+/// The run's immutable servo data of a prepared case: sample period, delays
+/// and lags, controllers (with placeholder feedforward inertias: the axis
+/// inertias need the equilibrium), commands, torque steps, wind. No observer.
+RunSetup makeRunSetup(const PreparedCase& p);
 
 class Run {
 public:

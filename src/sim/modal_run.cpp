@@ -1,0 +1,317 @@
+#include "src/sim/modal_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "src/common/error.hpp"
+#include "src/linear/mechanics.hpp"
+#include "src/linear/servo_model.hpp"
+#include "src/sim/run_recorder.hpp"
+#include "wind/frozen_aero.hpp"
+
+namespace boresight::sim {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Largest station speed (m/s) of a unit generalized speed j, from the force
+/// columns of the station inputs (B = J^T, so the station velocity is B^T u).
+double stationSpeed(const Eigen::MatrixXd& B, int firstInput, int stations, int j) {
+    double best = 0;
+    for (int s = 0; s < stations; ++s)
+        best = std::max(best, B.block(j, firstInput + 6 * s, 1, 3).norm());
+    return best;
+}
+
+/// The linearised aerodynamic damping of the mean wind: D_aero = -d f / d u
+/// with f = B_w L(w_mean - v_S), v_S = B_w,force^T u, by central differences
+/// of the frozen-geometry loads (the formulas of the nonlinear force element).
+Eigen::MatrixXd aeroDamping(const wind::FrozenAeroLoads& aero, const wind::WindField& wind,
+                            const wind::AeroSettings& settings, const Eigen::MatrixXd& B, int firstInput) {
+    const int nu = static_cast<int>(B.rows());
+    const int ns = static_cast<int>(aero.stations().size());
+    const int nl = aero.numLoads();
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(nu, nu);
+    if (!settings.relativeVelocity || ns == 0) return D;
+    const Eigen::MatrixXd Bw = B.middleCols(firstInput, nl);
+    std::vector<SimTK::Vec3> vel(static_cast<std::size_t>(ns));
+    Eigen::VectorXd Lp(nl), Lm(nl);
+    constexpr double kStationSpeedStep = 1e-3;   // m/s: small against any wind, large against rounding
+    for (int j = 0; j < nu; ++j) {
+        const double speed = stationSpeed(B, firstInput, ns, j);
+        if (!(speed > 0)) continue;
+        const double h = kStationSpeedStep / speed;
+        for (int sign : {1, -1}) {
+            for (int s = 0; s < ns; ++s)
+                for (int i = 0; i < 3; ++i) vel[static_cast<std::size_t>(s)][i] = sign * h * B(j, firstInput + 6 * s + i);
+            aero.calcMeanLoads(wind, settings, vel.data(), sign > 0 ? Lp.data() : Lm.data());
+        }
+        D.col(j) = -Bw * ((Lp - Lm) / (2 * h));
+    }
+    return D;
+}
+
+struct ModalModel {
+    linear::Equilibrium eq;                  // the run's start (its forces at t = 0)
+    std::unique_ptr<wind::FrozenAeroLoads> aero;
+    Eigen::VectorXd aeroLoads0;              // frozen loads at t = 0 (the equilibrium includes them)
+    int windInput = -1;                      // first held input of the wind stations
+    int torqueStepInput = -1;                // first held input of the torque-step stations
+    linear::ModalPlant modal;
+    linear::DrivenModalModel discrete;
+    int encAz = -1, encEl = -1, rateAz = -1, rateEl = -1, losXel = -1, losEl = -1;
+};
+
+ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& result) {
+    const TelescopeSystem& tel = *p.telescope;
+    const model::BuiltSystem& sys = tel.built();
+    ModalModel mm;
+    // The equilibrium the nonlinear run starts from.
+    SimTK::State s0 = sys.defaultState();
+    tel.runState().upd(s0).setup = &setup;
+    const AxisCommands startCmd = setup.commands(0.0);
+    const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
+    linear::EquilibriumOptions eo;
+    eo.initial = &s0;
+    mm.eq = linear::findEquilibrium(sys, pose, eo);
+    // The structure alone (no run bound: no drive torque, wind or torque
+    // step) at that configuration, for the linearisation.
+    linear::Equilibrium lin = mm.eq;
+    tel.runState().upd(lin.state).setup = nullptr;
+    lin.state.setTime(0.0);
+    sys.system.realize(lin.state, SimTK::Stage::Velocity);
+    const linear::MechanicalModel mech = linear::linearizeMechanics(sys, lin.state);
+
+    linear::PlantRequest request;
+    request.pose = pose;
+    request.lineOfSight = true;
+    if (p.wind) {
+        mm.aero = std::make_unique<wind::FrozenAeroLoads>(sys, lin.state);
+        for (const auto& st : mm.aero->stations()) request.loads.push_back({st.name, st.body, st.p_BS});
+    }
+    const std::size_t windStations = request.loads.size();
+    for (std::size_t i = 0; i < setup.torqueSteps.size(); ++i)
+        request.loads.push_back({"torque_step" + std::to_string(i), setup.torqueSteps[i].body, SimTK::Vec3(0)});
+    linear::SecondOrderPlant plant = linear::makeSecondOrderPlant(sys, lin, mech, request);
+    if (plant.losCommandJacobian.isZero() || !std::count(plant.outputs.begin(), plant.outputs.end(), "los.xel"))
+        throw InputError(sys.spec().file, "bs:optics", "the modal solver needs the line of sight of the model's optics");
+    const int drives = static_cast<int>(std::count(plant.inputs.begin(), plant.inputs.end(), "az.torque") +
+                                        std::count(plant.inputs.begin(), plant.inputs.end(), "el.torque"));
+    const int firstLoad = drives;   // station inputs follow the drive torques
+    if (windStations > 0) {
+        mm.windInput = 0;
+        mm.aeroLoads0.resize(mm.aero->numLoads());
+        mm.aero->calcLoads(*p.wind->field, 0.0, p.wind->aero, nullptr, mm.aeroLoads0.data());
+        plant.D += aeroDamping(*mm.aero, *p.wind->field, p.wind->aero, plant.B, firstLoad);
+    }
+    if (!setup.torqueSteps.empty()) mm.torqueStepInput = static_cast<int>(6 * windStations);
+
+    linear::ModalReductionOptions ro;
+    ro.cutoffHz = p.spec.modal.cutoffHz;
+    mm.modal = linear::reduceModal(plant, ro);
+    const std::vector<linear::DriveStage> stages = {
+        {plant.input("az.torque"), setup.lag[0], setup.delayFraction[0]},
+        {plant.input("el.torque"), setup.lag[1], setup.delayFraction[1]}};
+    mm.discrete = linear::discretizeDriven(mm.modal, setup.samplePeriod, stages);
+    mm.encAz = plant.output("az.encoder");
+    mm.encEl = plant.output("el.encoder");
+    mm.rateAz = plant.output("az.motor_rate");
+    mm.rateEl = plant.output("el.motor_rate");
+    mm.losXel = plant.output("los.xel");
+    mm.losEl = plant.output("los.el");
+
+    ModalRunInfo& info = result.modal;
+    info.cutoffHz = ro.cutoffHz;
+    info.modes = mm.modal.numModes();
+    info.truncatedModes = mm.modal.truncatedModes;
+    for (bool r : mm.modal.rigidBody) info.rigidBodyModes += r;
+    for (int i = 0; i < mm.modal.numModes(); ++i) info.highestKeptHz = std::max(info.highestKeptHz, mm.modal.frequencyHz(i));
+    for (int i = 0; i < mm.modal.allFrequenciesHz.size(); ++i)
+        if (mm.modal.allFrequenciesHz(i) >= ro.cutoffHz) {
+            info.lowestTruncatedHz = mm.modal.allFrequenciesHz(i);
+            break;
+        }
+    info.loadStations = static_cast<int>(request.loads.size());
+    info.maxEigenvalueShift = mm.modal.maxEigenvalueShift;
+    return mm;
+}
+
+}  // namespace
+
+RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    if (p.scan)
+        throw InputError(p.spec.file, "solver",
+                         "the modal solver is linear about one pose; scan cases run with the nonlinear solver");
+    const TelescopeSystem& tel = *p.telescope;
+    const model::BuiltSystem& sys = tel.built();
+    const model::DriveInfo& dAz = sys.requireDrive("az");
+    const model::DriveInfo& dEl = sys.requireDrive("el");
+    RunSetup setup = makeRunSetup(p);
+    RunRecorder recorder(p, sys.defaultState().getNQ());
+    RunResult& result = recorder.result();
+    result.solver = Solver::Modal;
+    if (p.wind) {
+        result.windDescription = p.wind->description;
+        result.windRmsSpeedMs = p.wind->rmsSpeedMs;
+    }
+    const double T = setup.samplePeriod;
+    std::string divergence;
+
+    ModalModel mm;
+    try {
+        mm = buildModalModel(p, setup, result);
+        sys.system.realize(mm.eq.state, SimTK::Stage::Velocity);  // a copied State is not realized
+    } catch (const RunError& e) {
+        result.status = RunStatus::Diverged;
+        result.error = std::string("modal model: ") + e.what();
+        result.wallS = secondsSince(wall0);
+        return recorder.finish();
+    }
+    const std::array<double, 2> hold{{mm.eq.holdingTorqueAz, mm.eq.holdingTorqueEl}};
+    result.holdingTorque = hold;
+    const Eigen::VectorXd& y0 = mm.discrete.y0;
+    result.initialPeXel = y0(mm.losXel);
+    result.initialPeEl = y0(mm.losEl);
+    const control::ControlConfig& control = *p.control;
+    setup.controllers = {
+        linear::makeController(sys, control, "az", linear::axisInertia(sys, mm.eq.state, dAz)),
+        linear::makeController(sys, control, "el", linear::axisInertia(sys, mm.eq.state, dEl))};
+    std::array<std::array<double, kMaxControllerStates>, 2> xc{};
+    for (int k = 0; k < 2; ++k)
+        if (!setup.controllers[k].preloadTorque(hold[k], xc[k].data()))
+            result.warnings.push_back(std::string(k ? "el" : "az") +
+                                      ": neither the velocity nor the position loop integrates (ki = 0), so the "
+                                      "controller cannot start at the holding torque: the run starts with a "
+                                      "transient and the axis holds with a steady position error");
+    for (const auto& w : p.warnings) result.warnings.push_back(w);
+    result.modal.linearizeS = secondsSince(wall0);
+    {
+        std::ostringstream ss;
+        ss << "modal: " << result.modal.modes << " modes below " << result.modal.cutoffHz << " Hz ("
+           << result.modal.rigidBodyModes << " rigid-body), " << result.modal.truncatedModes
+           << " truncated with static correction; exact per-mode zero-order hold at " << T << " s with the drive "
+           << "lag and delay";
+        result.integratorDescription = ss.str();
+    }
+
+    linear::DrivenModalStepper stepper(mm.discrete);
+    const Eigen::VectorXd& y = stepper.getOutputs();
+    const int nHeld = static_cast<int>(mm.discrete.heldInputs.size());
+    Eigen::VectorXd held = Eigen::VectorXd::Zero(nHeld), command = Eigen::VectorXd::Zero(2);
+    // Torque commands of the last d + 1 samples per axis (ring), at the holding torque before the start.
+    std::array<std::vector<double>, 2> history;
+    for (int k = 0; k < 2; ++k) history[k].assign(static_cast<std::size_t>(setup.delaySamples[k] + 1), hold[k]);
+    const int nLoads = mm.aero ? mm.aero->numLoads() : 0;
+    Eigen::VectorXd loads(nLoads);
+    // Frames: q = q0 + N(q0) p at the frozen configuration (as linear::perturbPositions).
+    const SimTK::Vector& qEq = mm.eq.state.getQ();
+    const int nq = qEq.size();
+    Eigen::VectorXd q0(nq), qFrame(nq), positions(mm.discrete.Phi.rows());
+    for (int i = 0; i < nq; ++i) q0(i) = qEq[i];
+    Eigen::MatrixXd Nq;
+    if (p.frameEvery > 0) {
+        const int nu = static_cast<int>(mm.discrete.Phi.rows());
+        Nq.resize(nq, nu);
+        SimTK::Vector e(nu, 0.0), dq;
+        for (int j = 0; j < nu; ++j) {
+            e[j] = 1;
+            sys.matter.multiplyByN(mm.eq.state, false, e, dq);
+            for (int i = 0; i < nq; ++i) Nq(i, j) = dq[i];
+            e[j] = 0;
+        }
+    }
+    const Eigen::Matrix2d& Jcmd = mm.modal.losCommandJacobian;
+    const AxisCommands startCmd = setup.commands(0.0);
+
+    const long last = static_cast<long>(std::floor(p.spec.durationS / T + 1e-9));
+    const double chunk = std::max(T, std::min(1.0, p.spec.durationS / 50));
+    double nextProgress = chunk;
+    long k = 0;
+    for (; k <= last; ++k) {
+        const double t = k * T;
+        SampleValues v;
+        v.t = t;
+        v.cmd = setup.commands(t);
+        v.encoder = {y0(mm.encAz) + y(mm.encAz), y0(mm.encEl) + y(mm.encEl)};
+        v.motorRate = {y(mm.rateAz), y(mm.rateEl)};
+        const double dAzCmd = v.cmd.position[0] - startCmd.position[0];
+        const double dElCmd = v.cmd.position[1] - startCmd.position[1];
+        v.pe.xel = y0(mm.losXel) + y(mm.losXel) + Jcmd(0, 0) * dAzCmd + Jcmd(0, 1) * dElCmd;
+        v.pe.el = y0(mm.losEl) + y(mm.losEl) + Jcmd(1, 0) * dAzCmd + Jcmd(1, 1) * dElCmd;
+        for (int a = 0; a < 2; ++a) {
+            control::AxisInputs in;
+            in.command = v.cmd.position[a];
+            in.commandRate = v.cmd.rate[a];
+            in.commandAcc = v.cmd.acc[a];
+            in.encoder = v.encoder[a];
+            in.motorRate = v.motorRate[a];
+            v.torqueCommand[a] = setup.controllers[a].step(in, xc[a].data(), nullptr);
+            std::vector<double>& h = history[a];
+            const std::size_t cap = h.size();
+            h[static_cast<std::size_t>(k % static_cast<long>(cap))] = v.torqueCommand[a];
+            // The command that takes effect in this period: sample k - d.
+            command(a) = h[static_cast<std::size_t>((k + 1) % static_cast<long>(cap))] - hold[a];
+            const bool immediate = setup.delayFraction[a] == 0 && !(setup.lag[a] > 0);
+            v.torque[a] = hold[a] + (immediate ? command(a) : stepper.getDriveTorques()(a));
+        }
+        std::string why;
+        if (!y.allFinite()) why = "the modal state is not finite";
+        else why = RunRecorder::runawayReason(v);
+        recorder.record(k, v, !why.empty());
+        if (recorder.wantsFrame(k)) {
+            stepper.calcPositions(positions);
+            qFrame = q0;
+            qFrame.noalias() += Nq * positions;
+            recorder.addFrame(t, qFrame.data());
+        }
+        if (!why.empty()) {
+            std::ostringstream ss;
+            ss << "diverged at t = " << t << " s: " << why;
+            divergence = ss.str();
+            ++k;
+            break;
+        }
+        if (k == last) continue;
+        // Loads held over [t, t + T): the wind at the middle of the period
+        // (second-order accurate for the period's mean load).
+        const double tm = t + 0.5 * T;
+        if (nLoads > 0) {
+            mm.aero->calcLoads(*p.wind->field, tm, p.wind->aero, nullptr, loads.data());
+            held.segment(mm.windInput, nLoads) = loads - mm.aeroLoads0;
+        }
+        for (std::size_t i = 0; i < setup.torqueSteps.size(); ++i) {
+            const TorqueStep& st = setup.torqueSteps[i];
+            const auto& mb = sys.matter.getMobilizedBody(st.body);
+            const SimTK::Vec3 axis_G = mb.getBodyRotation(mm.eq.state) * st.axis_B;
+            const double on = (tm >= st.time ? st.torque : 0.0) - (0.0 >= st.time ? st.torque : 0.0);
+            for (int c = 0; c < 3; ++c) {
+                held(mm.torqueStepInput + 6 * static_cast<int>(i) + c) = 0;
+                held(mm.torqueStepInput + 6 * static_cast<int>(i) + 3 + c) = on * axis_G[c];
+            }
+        }
+        stepper.step(held, command);
+        if (progress && (k + 1) * T >= nextProgress - 1e-12) {
+            progress((k + 1) * T, p.spec.durationS, secondsSince(wall0));
+            nextProgress += chunk;
+        }
+    }
+    result.samples = k;
+    result.simulatedS = std::min(p.spec.durationS, (k - 1) * T);
+    result.integratorSteps = k;
+    result.integratorRejected = 0;
+    if (!divergence.empty()) {
+        result.status = RunStatus::Diverged;
+        result.error = divergence;
+    }
+    result.wallS = secondsSince(wall0);
+    return recorder.finish();
+}
+
+}  // namespace boresight::sim

@@ -1,0 +1,113 @@
+#include "src/sim/run_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/common/units.hpp"
+
+namespace boresight::sim {
+
+namespace {
+
+const std::vector<std::string> kChannelNames = {
+    "t",         "az_cmd",        "el_cmd",        "az_enc",    "el_enc", "az_motor_rate",
+    "el_motor_rate", "az_torque_cmd", "el_torque_cmd", "az_torque", "el_torque", "pe_xel",
+    "pe_el",     "ctrl_xel",      "ctrl_el",       "res_xel",   "res_el"};
+const std::vector<std::string> kChannelUnits = {"s",   "rad", "rad", "rad", "rad", "rad/s", "rad/s", "N m", "N m",
+                                                "N m", "N m", "rad", "rad", "rad", "rad",   "rad",   "rad"};
+constexpr std::size_t kChannels = 17;
+
+}  // namespace
+
+RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
+    : p_(p), outputEvery_(p.outputEvery), frameEvery_(p.frameEvery) {
+    const double fs = 1.0 / p.samplePeriod();
+    Recording& rec = result_.recording;
+    rec.names = kChannelNames;
+    rec.units = kChannelUnits;
+    rec.channels.assign(kChannels, {});
+    const std::size_t n = static_cast<std::size_t>(std::max(0.0, p.spec.durationS - p.spec.settlingS) * fs) + 2;
+    statT_.reserve(n);
+    for (auto& v : statX_) v.reserve(n);
+    const std::size_t expected = static_cast<std::size_t>(p.spec.durationS * fs / p.outputEvery) + 2;
+    for (auto& ch : rec.channels) ch.reserve(expected);
+    rec.frameNq = frameNq;
+    if (p.frameEvery > 0) {
+        const std::size_t frames = static_cast<std::size_t>(p.spec.durationS * fs / p.frameEvery) + 2;
+        rec.frameTime.reserve(frames);
+        rec.frameQ.reserve(frames * static_cast<std::size_t>(rec.frameNq));
+    }
+}
+
+std::string RunRecorder::runawayReason(const SampleValues& v, const std::string& where) {
+    const double eAz = v.encoder[0] - v.cmd.position[0], eEl = v.encoder[1] - v.cmd.position[1];
+    const double off = std::hypot(v.pe.xel, v.pe.el);
+    if (std::isfinite(eAz) && std::isfinite(eEl) && std::isfinite(off) && std::abs(eAz) <= kRunawayAxisError &&
+        std::abs(eEl) <= kRunawayAxisError && off <= kRunawayPointing)
+        return "";
+    std::ostringstream ss;
+    if (!(std::abs(eAz) <= kRunawayAxisError))
+        ss << "azimuth runaway: encoder " << units::radToDeg(eAz) << " deg from the command";
+    else if (!(std::abs(eEl) <= kRunawayAxisError))
+        ss << "elevation runaway: encoder " << units::radToDeg(eEl) << " deg from the command";
+    else
+        ss << "line of sight runaway: " << units::radToDeg(off) << " deg off the command";
+    if (!where.empty()) ss << " (" << where << ")";
+    return ss.str();
+}
+
+void RunRecorder::record(long k, const SampleValues& v, bool diverged) {
+    const double T = p_.samplePeriod();
+    const double ctrlXel = (v.encoder[0] - v.cmd.position[0]) * std::cos(v.cmd.position[1]);
+    const double ctrlEl = v.encoder[1] - v.cmd.position[1];
+    if (!diverged && v.t >= p_.spec.settlingS - 1e-9 * T) {
+        statT_.push_back(v.t);
+        const double x[6] = {v.pe.xel, v.pe.el, ctrlXel, ctrlEl, v.pe.xel - ctrlXel, v.pe.el - ctrlEl};
+        for (int i = 0; i < 6; ++i) statX_[i].push_back(x[i]);
+    }
+    if (k % outputEvery_ == 0 || diverged) {
+        const double vals[kChannels] = {v.t,
+                                        v.cmd.position[0],
+                                        v.cmd.position[1],
+                                        v.encoder[0],
+                                        v.encoder[1],
+                                        v.motorRate[0],
+                                        v.motorRate[1],
+                                        v.torqueCommand[0],
+                                        v.torqueCommand[1],
+                                        v.torque[0],
+                                        v.torque[1],
+                                        v.pe.xel,
+                                        v.pe.el,
+                                        ctrlXel,
+                                        ctrlEl,
+                                        v.pe.xel - ctrlXel,
+                                        v.pe.el - ctrlEl};
+        for (std::size_t i = 0; i < kChannels; ++i) result_.recording.channels[i].push_back(vals[i]);
+    }
+}
+
+void RunRecorder::addFrame(double t, const double* q) {
+    Recording& rec = result_.recording;
+    rec.frameTime.push_back(t);
+    rec.frameQ.insert(rec.frameQ.end(), q, q + rec.frameNq);
+}
+
+void RunRecorder::appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x) {
+    statT_.insert(statT_.end(), t.begin(), t.end());
+    for (int i = 0; i < 6; ++i) statX_[i].insert(statX_[i].end(), x[i].begin(), x[i].end());
+}
+
+RunResult RunRecorder::finish() {
+    RunResult& r = result_;
+    r.statsStart = p_.spec.settlingS;
+    r.statsEnd = statT_.empty() ? p_.spec.settlingS : statT_.back();
+    auto stats = [&](int i) { return computeStats(statT_, statX_[i], r.statsStart, r.statsEnd); };
+    r.total = {stats(0), stats(1)};
+    r.control = {stats(2), stats(3)};
+    r.residual = {stats(4), stats(5)};
+    return std::move(r);
+}
+
+}  // namespace boresight::sim

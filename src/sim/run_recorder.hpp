@@ -1,0 +1,65 @@
+#pragma once
+// What every solver records of a run, the same way: the channels of the time
+// series (docs/case-format.md, "Outputs"), the samples of the pointing
+// statistics (every control sample after settling, whatever the output rate),
+// the body frames for rendering, the runaway checks, and the statistics at the
+// end. The nonlinear runner (simulation.cpp) and the modal solver
+// (modal_run.cpp) both record through it, so their outputs have one layout.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "src/pointing/optics.hpp"
+#include "src/sim/simulation.hpp"
+
+namespace boresight::sim {
+
+/// Divergence thresholds: far outside anything a working servo produces.
+inline constexpr double kRunawayAxisError = 0.1;   // rad (5.7 deg) between command and encoder
+inline constexpr double kRunawayPointing = 0.05;   // rad (2.9 deg) line of sight off the command
+
+/// One control sample, SI units.
+struct SampleValues {
+    double t = 0;
+    AxisCommands cmd;
+    std::array<double, 2> encoder{{0, 0}}, motorRate{{0, 0}};   // rad, rad/s (load side)
+    std::array<double, 2> torqueCommand{{0, 0}}, torque{{0, 0}};  // N m: controller output, applied
+    pointing::SkyOffset pe;                                      // rad
+};
+
+class RunRecorder {
+public:
+    /// Storage reserved for the run of `p` with `frameNq` coordinates per frame.
+    RunRecorder(const PreparedCase& p, int frameNq);
+
+    /// "" or why the sample is a runaway (axis or line of sight far off the
+    /// command). `where` describes the structure for the message (may be empty).
+    static std::string runawayReason(const SampleValues& v, const std::string& where = "");
+
+    /// Record sample k (channels at the output rate, or always if `force`;
+    /// statistics samples after settling unless `diverged`).
+    void record(long k, const SampleValues& v, bool diverged);
+    bool wantsFrame(long k) const { return frameEvery_ > 0 && k % frameEvery_ == 0; }
+    void addFrame(double t, const double* q);
+
+    Recording& recording() { return result_.recording; }
+    RunResult& result() { return result_; }
+    const RunResult& result() const { return result_; }
+    const std::vector<double>& statT() const { return statT_; }
+    const std::array<std::vector<double>, 6>& statX() const { return statX_; }
+    /// Append saved statistics samples (a resumed run).
+    void appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x);
+
+    /// The statistics over the window after settling into the result, which
+    /// is handed over (call once).
+    RunResult finish();
+
+private:
+    const PreparedCase& p_;
+    long outputEvery_ = 1, frameEvery_ = 0;
+    RunResult result_;
+    std::vector<double> statT_;
+    std::array<std::vector<double>, 6> statX_;
+};
+
+}  // namespace boresight::sim
