@@ -20,10 +20,14 @@ FrozenAeroLoads::FrozenAeroLoads(const model::BuiltSystem& sys, const SimTK::Sta
             for (std::size_t k = 0; k < beam->nodes.size(); ++k) {
                 const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(beam->nodes[k].body);
                 stations_.push_back({a.beam + "/node" + std::to_string(k), beam->nodes[k].body,
-                                     beam->nodes[k].station, mb.findStationLocationInGround(s, beam->nodes[k].station)});
+                                     beam->nodes[k].station, mb.findStationLocationInGround(s, beam->nodes[k].station),
+                                     false});
             }
-            for (std::size_t k = 0; k + 1 < beam->nodes.size(); ++k)
-                segments_.push_back({&a, first + static_cast<int>(k), first + static_cast<int>(k) + 1});
+            for (std::size_t k = 0; k + 1 < beam->nodes.size(); ++k) {
+                const int s0 = first + static_cast<int>(k), s1 = s0 + 1;
+                segments_.push_back({&a, s0, s1, static_cast<int>(windPoints_.size())});
+                windPoints_.push_back(0.5 * (stations_[s0].p_GS + stations_[s1].p_GS));
+            }
             continue;
         }
         const SimTK::MobilizedBodyIndex body = sys.linkBodies.at(a.link);
@@ -32,8 +36,10 @@ FrozenAeroLoads::FrozenAeroLoads(const model::BuiltSystem& sys, const SimTK::Sta
         const int n = static_cast<int>(std::count_if(links_.begin(), links_.end(), [&](const LinkElement& l) {
             return stations_[l.station].body == body;
         }));
-        links_.push_back({&a, static_cast<int>(stations_.size()), X_GA.R()});
-        stations_.push_back({a.link + "/aero" + std::to_string(n), body, a.X_LA.p(), X_GA.p()});
+        links_.push_back({&a, static_cast<int>(stations_.size()), X_GA.R(), static_cast<int>(windPoints_.size())});
+        windPoints_.push_back(X_GA.p());
+        stations_.push_back({a.link + "/aero" + std::to_string(n), body, a.X_LA.p(), X_GA.p(),
+                             a.kind == model::AeroKind::Dish || a.kind == model::AeroKind::Bluff});
     }
 }
 
@@ -44,8 +50,7 @@ void FrozenAeroLoads::calc(const WindAt& windAt, const AeroSettings& settings, c
     const double rho = settings.airDensity;
     const bool relative = settings.relativeVelocity && stationVelocity;
     for (const LinkElement& e : links_) {
-        const Station& st = stations_[e.station];
-        Vec3 v = windAt(st.p_GS);
+        Vec3 v = windAt(e.windPoint);
         if (relative) v -= stationVelocity[e.station];
         Vec3 force, torque;
         calcElementLoad(*e.spec, e.R_GA, v, rho, force, torque);
@@ -58,7 +63,7 @@ void FrozenAeroLoads::calc(const WindAt& windAt, const AeroSettings& settings, c
     for (const Segment& g : segments_) {
         const Vec3& p0 = stations_[g.station0].p_GS;
         const Vec3& p1 = stations_[g.station1].p_GS;
-        Vec3 v = windAt(0.5 * (p0 + p1));
+        Vec3 v = windAt(g.windPoint);
         if (relative) v -= 0.5 * (stationVelocity[g.station0] + stationVelocity[g.station1]);
         const Vec3 f = calcMemberSegmentForce(*g.spec, p0, p1, v, rho);
         for (int i = 0; i < 3; ++i) {
@@ -70,12 +75,19 @@ void FrozenAeroLoads::calc(const WindAt& windAt, const AeroSettings& settings, c
 
 void FrozenAeroLoads::calcLoads(const WindField& wind, double t, const AeroSettings& settings,
                                 const Vec3* stationVelocity, double* loads) const {
-    calc([&](const Vec3& p) { return wind.velocity(p, t); }, settings, stationVelocity, loads);
+    calc([&](int i) { return wind.velocity(windPoints_[static_cast<std::size_t>(i)], t); }, settings, stationVelocity,
+         loads);
+}
+
+void FrozenAeroLoads::calcLoadsFromWind(const Vec3* windAtPoints, const AeroSettings& settings,
+                                        const Vec3* stationVelocity, double* loads) const {
+    calc([&](int i) { return windAtPoints[i]; }, settings, stationVelocity, loads);
 }
 
 void FrozenAeroLoads::calcMeanLoads(const WindField& wind, const AeroSettings& settings, const Vec3* stationVelocity,
                                     double* loads) const {
-    calc([&](const Vec3& p) { return wind.meanVelocity(p); }, settings, stationVelocity, loads);
+    calc([&](int i) { return wind.meanVelocity(windPoints_[static_cast<std::size_t>(i)]); }, settings,
+         stationVelocity, loads);
 }
 
 }  // namespace boresight::wind

@@ -27,6 +27,7 @@ public:
         SimTK::MobilizedBodyIndex body;
         SimTK::Vec3 p_BS{0};              // on the body, body frame
         SimTK::Vec3 p_GS{0};              // at the frozen pose, site frame
+        bool moment = false;              // its moment components can be nonzero (dish, bluff)
     };
 
     /// The geometry of `s` (realized to Position) is frozen. InputError for an
@@ -42,6 +43,13 @@ public:
     /// Allocates nothing.
     void calcLoads(const WindField& wind, double t, const AeroSettings& settings,
                    const SimTK::Vec3* stationVelocity, double* loads) const;
+    /// The points the wind is sampled at (site frame): the reference point of
+    /// every link element, the midpoint of every member segment.
+    const std::vector<SimTK::Vec3>& windPoints() const { return windPoints_; }
+    /// The loads for the wind at windPoints() (one velocity per point, e.g.
+    /// from WindField::makeSampler(windPoints())). Allocates nothing.
+    void calcLoadsFromWind(const SimTK::Vec3* windAtPoints, const AeroSettings& settings,
+                           const SimTK::Vec3* stationVelocity, double* loads) const;
     /// The same with the mean wind of the field (WindField::meanVelocity).
     void calcMeanLoads(const WindField& wind, const AeroSettings& settings, const SimTK::Vec3* stationVelocity,
                        double* loads) const;
@@ -51,15 +59,18 @@ private:
         const model::AeroSpec* spec;
         int station;
         SimTK::Rotation R_GA;
+        int windPoint;
     };
     struct Segment {
         const model::AeroSpec* spec;
         int station0, station1;
+        int windPoint;
     };
     template <class WindAt>
     void calc(const WindAt& windAt, const AeroSettings& settings, const SimTK::Vec3* stationVelocity,
               double* loads) const;
     std::vector<Station> stations_;
+    std::vector<SimTK::Vec3> windPoints_;
     std::vector<LinkElement> links_;
     std::vector<Segment> segments_;
 };

@@ -32,6 +32,8 @@ SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
     // Target direction of motion: away from fromAzimuth.
     const double target = s_.fromAzimuth + M_PI;
     rotation_ = target - std::atan2(sv, su);
+    cosRotation_ = std::cos(rotation_);
+    sinRotation_ = std::sin(rotation_);
     meanDir_ = SimTK::Vec3(std::cos(target), std::sin(target), 0);
 }
 
@@ -40,16 +42,66 @@ SimTK::Vec3 SeriesWind::velocity(const SimTK::Vec3& p, double t) const {
     if (s_.frozenTurbulence && meanSpeed_ > 0.1) delay = (~p * meanDir_) / meanSpeed_;
     const double tEnd = series_.t.back();
     const double ts = std::min(tEnd, std::max(0.0, t - delay));
-    const Eigen::Vector3d w = calcWindAt(series_, ts);
-    const double c = std::cos(rotation_), s = std::sin(rotation_);
-    SimTK::Vec3 v(c * w(0) - s * w(1), s * w(0) + c * w(1), w(2));
     const double z = std::max(1.0, p[2] - s_.groundZ);
-    double scale = std::pow(z / s_.referenceHeightM, s_.shearExponent);
+    return at(ts, std::pow(z / s_.referenceHeightM, s_.shearExponent), t);
+}
+
+SimTK::Vec3 SeriesWind::at(double ts, double shear, double t) const {
+    const Eigen::Vector3d w = calcWindAt(series_, ts);
+    const double c = cosRotation_, s = sinRotation_;
+    SimTK::Vec3 v(c * w(0) - s * w(1), s * w(0) + c * w(1), w(2));
+    double scale = shear;
     if (s_.rampS > 0 && t < s_.rampS) {
         const double x = std::max(0.0, t / s_.rampS);
         scale *= x * x * (3 - 2 * x);
     }
     return scale * v;
+}
+
+namespace {
+
+class PointSampler : public WindSampler {
+public:
+    PointSampler(const WindField& field, std::vector<SimTK::Vec3> points) : field_(field), points_(std::move(points)) {}
+    void sample(double t, SimTK::Vec3* out) const override {
+        for (std::size_t i = 0; i < points_.size(); ++i) out[i] = field_.velocity(points_[i], t);
+    }
+
+private:
+    const WindField& field_;
+    std::vector<SimTK::Vec3> points_;
+};
+
+}  // namespace
+
+std::unique_ptr<WindSampler> WindField::makeSampler(std::vector<SimTK::Vec3> points) const {
+    return std::make_unique<PointSampler>(*this, std::move(points));
+}
+
+class SeriesWind::Sampler : public WindSampler {
+public:
+    Sampler(const SeriesWind& w, const std::vector<SimTK::Vec3>& points) : w_(w) {
+        for (const SimTK::Vec3& p : points) {
+            double delay = 0;
+            if (w.s_.frozenTurbulence && w.meanSpeed_ > 0.1) delay = (~p * w.meanDir_) / w.meanSpeed_;
+            delay_.push_back(delay);
+            const double z = std::max(1.0, p[2] - w.s_.groundZ);
+            shear_.push_back(std::pow(z / w.s_.referenceHeightM, w.s_.shearExponent));
+        }
+    }
+    void sample(double t, SimTK::Vec3* out) const override {
+        const double tEnd = w_.series_.t.back();
+        for (std::size_t i = 0; i < delay_.size(); ++i)
+            out[i] = w_.at(std::min(tEnd, std::max(0.0, t - delay_[i])), shear_[i], t);
+    }
+
+private:
+    const SeriesWind& w_;
+    std::vector<double> delay_, shear_;
+};
+
+std::unique_ptr<WindSampler> SeriesWind::makeSampler(std::vector<SimTK::Vec3> points) const {
+    return std::make_unique<Sampler>(*this, points);
 }
 
 SimTK::Vec3 SeriesWind::meanVelocity(const SimTK::Vec3& p) const {

@@ -3,10 +3,20 @@
 #include <Simbody.h>
 
 #include <memory>
+#include <vector>
 
 #include "wind/wind_series.hpp"
 
 namespace boresight::wind {
+
+/// The wind at a fixed set of points, sampled in time (linear models, whose
+/// load points do not move). sample() fills one velocity per point, equal to
+/// WindField::velocity() at that point, and allocates nothing.
+class WindSampler {
+public:
+    virtual ~WindSampler() = default;
+    virtual void sample(double t, SimTK::Vec3* velocities) const = 0;
+};
 
 /// Air velocity (m/s, site frame G) at a point (site frame) and time (s).
 class WindField {
@@ -17,6 +27,10 @@ public:
     /// fluctuations are taken about, after any fade-in (linear models
     /// linearise the aerodynamic damping about it).
     virtual SimTK::Vec3 meanVelocity(const SimTK::Vec3& p_G) const = 0;
+    /// A sampler of the field at `points` (site frame). The default calls
+    /// velocity() per point; fields override it to precompute what depends
+    /// on the point only. The sampler refers to the field: keep the field.
+    virtual std::unique_ptr<WindSampler> makeSampler(std::vector<SimTK::Vec3> points) const;
 };
 
 /// The same velocity everywhere, always (tests, steady cases).
@@ -55,14 +69,20 @@ public:
     /// Mean horizontal speed along meanDirection() and mean vertical speed,
     /// scaled to the height of p_G by the shear law.
     SimTK::Vec3 meanVelocity(const SimTK::Vec3& p_G) const override;
+    /// Delays and shear factors precomputed per point; the same numbers as velocity().
+    std::unique_ptr<WindSampler> makeSampler(std::vector<SimTK::Vec3> points) const override;
     double meanSpeed() const { return meanSpeed_; }
     const SimTK::Vec3& meanDirection() const { return meanDir_; }  // unit, where the air moves
     const WindSeries& series() const { return series_; }
 
 private:
+    class Sampler;
+    /// The rotated, sheared, faded-in series value at series time ts.
+    SimTK::Vec3 at(double ts, double shear, double t) const;
     WindSeries series_;
     SeriesWindSettings s_;
     double rotation_ = 0;     // applied to the horizontal components
+    double cosRotation_ = 1, sinRotation_ = 0;
     double meanSpeed_ = 0;
     double meanVertical_ = 0;
     SimTK::Vec3 meanDir_{1, 0, 0};

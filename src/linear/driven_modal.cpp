@@ -116,6 +116,25 @@ DrivenModalModel discretizeDriven(const ModalPlant& p, double T, const std::vect
     return dm;
 }
 
+void DrivenModalModel::keepHeldInputs(const std::vector<int>& positions) {
+    const int n = static_cast<int>(heldInputs.size());
+    std::vector<int> kept;
+    Eigen::MatrixXd B(Bheld.rows(), static_cast<Eigen::Index>(positions.size()));
+    Eigen::MatrixXd D(Dheld.rows(), B.cols()), R(Rheld.rows(), B.cols());
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+        const int j = positions[k];
+        if (j < 0 || j >= n) throw std::invalid_argument("keepHeldInputs: position out of range");
+        kept.push_back(heldInputs[static_cast<std::size_t>(j)]);
+        B.col(static_cast<Eigen::Index>(k)) = Bheld.col(j);
+        D.col(static_cast<Eigen::Index>(k)) = Dheld.col(j);
+        R.col(static_cast<Eigen::Index>(k)) = Rheld.col(j);
+    }
+    heldInputs = std::move(kept);
+    Bheld = std::move(B);
+    Dheld = std::move(D);
+    Rheld = std::move(R);
+}
+
 DrivenModalStepper::DrivenModalStepper(DrivenModalModel model) : model_(std::move(model)) {
     x_ = Eigen::VectorXd::Zero(2 * model_.modes);
     g_ = Eigen::VectorXd::Zero(model_.modes);

@@ -52,6 +52,11 @@ struct DrivenModalModel {
     Eigen::MatrixXd Rheld, Rdrive;            // residual positions: dofs x held inputs / drives
     Eigen::VectorXd y0;
     std::vector<std::string> outputs;
+
+    /// Keep only these held inputs (positions in heldInputs, ascending): for
+    /// inputs that are always zero (a station that carries no moment).
+    /// std::invalid_argument for a position out of range.
+    void keepHeldInputs(const std::vector<int>& positions);
 };
 
 /// Discretise at period T (> 0). std::invalid_argument for a drive input out

@@ -62,6 +62,7 @@ struct ModalModel {
     std::unique_ptr<wind::FrozenAeroLoads> aero;
     Eigen::VectorXd aeroLoads0;              // frozen loads at t = 0 (the equilibrium includes them)
     int windInput = -1;                      // first held input of the wind stations
+    std::vector<int> heldSource;             // per kept held input: its index in (wind loads, torque-step loads)
     int torqueStepInput = -1;                // first held input of the torque-step stations
     linear::ModalPlant modal;
     linear::DrivenModalModel discrete;
@@ -119,6 +120,22 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
         {plant.input("az.torque"), setup.lag[0], setup.delayFraction[0]},
         {plant.input("el.torque"), setup.lag[1], setup.delayFraction[1]}};
     mm.discrete = linear::discretizeDriven(mm.modal, setup.samplePeriod, stages);
+    // Held inputs that can be nonzero: the forces of every wind station, the
+    // moments of dish and bluff elements, the moments of torque steps.
+    {
+        std::vector<int> keep;
+        const int nHeld = static_cast<int>(mm.discrete.heldInputs.size());
+        for (int j = 0; j < nHeld; ++j) {
+            const int station = j / 6, component = j % 6;
+            const bool moment = component >= 3;
+            bool active;
+            if (station < static_cast<int>(windStations)) active = !moment || mm.aero->stations()[station].moment;
+            else active = moment;
+            if (active) keep.push_back(j);
+        }
+        mm.heldSource = keep;
+        mm.discrete.keepHeldInputs(keep);
+    }
     mm.encAz = plant.output("az.encoder");
     mm.encEl = plant.output("el.encoder");
     mm.rateAz = plant.output("az.motor_rate");
@@ -205,11 +222,19 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
     const Eigen::VectorXd& y = stepper.getOutputs();
     const int nHeld = static_cast<int>(mm.discrete.heldInputs.size());
     Eigen::VectorXd held = Eigen::VectorXd::Zero(nHeld), command = Eigen::VectorXd::Zero(2);
+    const int nAll = (mm.aero ? mm.aero->numLoads() : 0) + 6 * static_cast<int>(setup.torqueSteps.size());
+    Eigen::VectorXd heldAll = Eigen::VectorXd::Zero(nAll);   // every station input, before compression
     // Torque commands of the last d + 1 samples per axis (ring), at the holding torque before the start.
     std::array<std::vector<double>, 2> history;
     for (int k = 0; k < 2; ++k) history[k].assign(static_cast<std::size_t>(setup.delaySamples[k] + 1), hold[k]);
     const int nLoads = mm.aero ? mm.aero->numLoads() : 0;
     Eigen::VectorXd loads(nLoads);
+    std::unique_ptr<wind::WindSampler> sampler;
+    std::vector<SimTK::Vec3> windAtPoints;
+    if (mm.aero) {
+        sampler = p.wind->field->makeSampler(mm.aero->windPoints());
+        windAtPoints.resize(mm.aero->windPoints().size());
+    }
     // Frames: q = q0 + N(q0) p at the frozen configuration (as linear::perturbPositions).
     const SimTK::Vector& qEq = mm.eq.state.getQ();
     const int nq = qEq.size();
@@ -230,6 +255,9 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
     const Eigen::Matrix2d& Jcmd = mm.modal.losCommandJacobian;
     const AxisCommands startCmd = setup.commands(0.0);
 
+    std::vector<SimTK::Vec3> stepAxis_G;   // torque-step axes at the frozen pose (dead loads)
+    for (const TorqueStep& st : setup.torqueSteps)
+        stepAxis_G.push_back(sys.matter.getMobilizedBody(st.body).getBodyRotation(mm.eq.state) * st.axis_B);
     const long last = static_cast<long>(std::floor(p.spec.durationS / T + 1e-9));
     const double chunk = std::max(T, std::min(1.0, p.spec.durationS / 50));
     double nextProgress = chunk;
@@ -283,19 +311,17 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
         // (second-order accurate for the period's mean load).
         const double tm = t + 0.5 * T;
         if (nLoads > 0) {
-            mm.aero->calcLoads(*p.wind->field, tm, p.wind->aero, nullptr, loads.data());
-            held.segment(mm.windInput, nLoads) = loads - mm.aeroLoads0;
+            sampler->sample(tm, windAtPoints.data());
+            mm.aero->calcLoadsFromWind(windAtPoints.data(), p.wind->aero, nullptr, loads.data());
+            heldAll.segment(0, nLoads) = loads - mm.aeroLoads0;
         }
         for (std::size_t i = 0; i < setup.torqueSteps.size(); ++i) {
             const TorqueStep& st = setup.torqueSteps[i];
-            const auto& mb = sys.matter.getMobilizedBody(st.body);
-            const SimTK::Vec3 axis_G = mb.getBodyRotation(mm.eq.state) * st.axis_B;
+            const SimTK::Vec3& axis_G = stepAxis_G[i];
             const double on = (tm >= st.time ? st.torque : 0.0) - (0.0 >= st.time ? st.torque : 0.0);
-            for (int c = 0; c < 3; ++c) {
-                held(mm.torqueStepInput + 6 * static_cast<int>(i) + c) = 0;
-                held(mm.torqueStepInput + 6 * static_cast<int>(i) + 3 + c) = on * axis_G[c];
-            }
+            for (int c = 0; c < 3; ++c) heldAll(mm.torqueStepInput + 6 * static_cast<int>(i) + 3 + c) = on * axis_G[c];
         }
+        for (int j = 0; j < nHeld; ++j) held(j) = heldAll(mm.heldSource[static_cast<std::size_t>(j)]);
         stepper.step(held, command);
         if (progress && (k + 1) * T >= nextProgress - 1e-12) {
             progress((k + 1) * T, p.spec.durationS, secondsSince(wall0));
