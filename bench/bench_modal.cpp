@@ -19,7 +19,7 @@
 //
 // Usage (from the repository root): build/bench/bench_modal [--model FILE]
 //        [--control FILE] [--elevation-deg EL] [--cutoff-hz F] [--sim-s S]
-//        [--repeat R] [--case FILE] [--nonlinear-s S]
+//        [--repeat R] [--case FILE] [--modal-s S] [--nonlinear-s S]
 // The stepping is repeated R times (default 3) and the fastest is reported.
 #include <CLI/CLI.hpp>
 #include <time.h>
@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     double elevationDeg = 20, cutoffHz = 40, simS = 1000;
     int repeat = 3;
     std::string casePath = std::string(BORESIGHT_SOURCE_DIR) + "/cases/wind-el20-9ms.yaml";
-    double nonlinearS = 30;
+    double nonlinearS = 30, modalS = 1000;
     app.add_option("--model", modelPath, "model file");
     app.add_option("--control", controlPath, "control file (sample rate)");
     app.add_option("--elevation-deg", elevationDeg, "pose elevation");
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
     app.add_option("--sim-s", simS, "simulated seconds per stepping run");
     app.add_option("--repeat", repeat, "stepping runs (fastest reported)");
     app.add_option("--case", casePath, "case file for the modal solver (part 4)");
+    app.add_option("--modal-s", modalS, "simulated seconds of the long modal run of the case (part 4)");
     app.add_option("--nonlinear-s", nonlinearS, "simulated seconds of the nonlinear run of the case (0: skip)");
     CLI11_PARSE(app, argc, argv);
 
@@ -161,44 +163,51 @@ int main(int argc, char** argv) {
     std::printf("stepper CPU time: %.4f s (%.3g us per step), real-time factor on CPU time %.0f\n", bestCpu,
                 1e6 * bestCpu / steps, simS / bestCpu);
 
-    // 4. The modal solver on a case.
+    // 4. The modal solver on a case: a long and a short run (modalS and
+    // modalS / 10 simulated seconds); the difference of their CPU times is
+    // the stepping cost without the one-off linearisation, whatever the load.
     const sim::CaseSpec c = sim::loadCase(casePath);
-    double bestRtf = 0, bestCpuRtf = 0, linS = 0, simulated = 0;
-    for (int r = 0; r < repeat; ++r) {
+    double bestCpuRtf = 0, bestWallRtf = 0, linS = 0;
+    auto runModal = [&](double duration, double& cpu) {
         sim::PrepareOptions po;
         po.solver = sim::Solver::Modal;
+        po.durationS = duration;
         const sim::PreparedCase pc = sim::prepareCase(c, po);
         const double c0 = cpuSeconds();
-        const sim::RunResult res = sim::simulate(pc);
-        const double cpu = cpuSeconds() - c0;
-        if (!res.ok()) {
-            std::printf("modal run failed: %s\n", res.error.c_str());
-            return 1;
-        }
-        simulated = res.simulatedS;
-        const double rtf = res.simulatedS / (res.wallS - res.modal.linearizeS);
-        if (rtf > bestRtf) {
-            bestRtf = rtf;
-            linS = res.modal.linearizeS;
-        }
-        bestCpuRtf = std::max(bestCpuRtf, res.simulatedS / (cpu - res.modal.linearizeS));
+        sim::RunResult res = sim::simulate(pc);
+        cpu = cpuSeconds() - c0;
+        if (!res.ok()) throw std::runtime_error("modal run failed: " + res.error);
+        return res;
+    };
+    for (int r = 0; r < repeat; ++r) {
+        double cpuLong = 0, cpuShort = 0;
+        const sim::RunResult longRun = runModal(modalS, cpuLong);
+        const sim::RunResult shortRun = runModal(modalS / 10, cpuShort);
+        const double simS = longRun.simulatedS - shortRun.simulatedS;
+        bestCpuRtf = std::max(bestCpuRtf, simS / (cpuLong - cpuShort));
+        bestWallRtf = std::max(bestWallRtf, simS / (longRun.wallS - shortRun.wallS));
+        linS = longRun.modal.linearizeS;
     }
-    std::printf("modal solver on %s: %.0f s simulated; linearisation (equilibrium, M/D/K, aero damping, reduction, "
-                "discretisation) %.3f s; real-time factor excluding it %.0f (on CPU time %.0f)\n",
-                casePath.c_str(), simulated, linS, bestRtf, bestCpuRtf);
+    std::printf("modal solver on %s (%g s and %g s runs): linearisation (equilibrium, M/D/K, aero damping, reduction, "
+                "discretisation) %.3f s wall; real-time factor of the stepping (controllers, wind loads, recording, "
+                "frames, statistics) %.0f on CPU time, %.0f on wall time\n",
+                casePath.c_str(), modalS, modalS / 10, linS, bestCpuRtf, bestWallRtf);
     if (nonlinearS > 0) {
         sim::PrepareOptions po;
         po.solver = sim::Solver::Nonlinear;
         po.durationS = nonlinearS;
         const sim::PreparedCase pc = sim::prepareCase(c, po);
+        const double c0 = cpuSeconds();
         const sim::RunResult res = sim::simulate(pc);
-        std::printf("nonlinear solver on the same case: %.0f s simulated in %.2f s, real-time factor %.1f; modal / "
-                    "nonlinear %.0fx\n",
-                    res.simulatedS, res.wallS, res.simulatedS / res.wallS, bestRtf / (res.simulatedS / res.wallS));
+        const double cpu = cpuSeconds() - c0;
+        std::printf("nonlinear solver on the same case: %.0f s simulated in %.2f s wall, %.2f s CPU: real-time factor "
+                    "%.1f (on CPU time %.1f); modal / nonlinear %.0fx (on CPU time %.0fx)\n",
+                    res.simulatedS, res.wallS, cpu, res.simulatedS / res.wallS, res.simulatedS / cpu,
+                    bestWallRtf / (res.simulatedS / res.wallS), bestCpuRtf / (res.simulatedS / cpu));
     }
     std::printf("command: build/bench/bench_modal --model %s --control %s --elevation-deg %g --cutoff-hz %g "
-                "--sim-s %g --repeat %d --case %s --nonlinear-s %g\n",
+                "--sim-s %g --repeat %d --case %s --modal-s %g --nonlinear-s %g\n",
                 modelPath.c_str(), controlPath.c_str(), elevationDeg, cutoffHz, simS, repeat, casePath.c_str(),
-                nonlinearS);
+                modalS, nonlinearS);
     return 0;
 }

@@ -270,7 +270,7 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
       << "description: >-\n  Wind sweep: tracking at EL " << prose(w.elevationsDeg) << " deg in synthetic " << w.spectrum
       << " wind of RMS horizontal speed " << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg)
       << " deg, " << num(w.durationS) << " s per case (statistics after " << num(w.settlingS) << " s), seed " << w.seed
-      << ".\n"
+      << (s.solver == "modal" ? ", modal solver" : "") << ".\n"
       << "base:\n" << baseHeader(s)
       << "  type: tracking\n"
       << "  pose: {azimuth_deg: " << num(w.azimuthDeg) << ", elevation_deg: " << num(w.elevationsDeg.front()) << "}\n"
@@ -395,7 +395,11 @@ StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w) {
            << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg) << " deg: " << rows.size()
            << " cases of " << num(w.durationS) << " s, statistics after " << num(w.settlingS)
            << " s. The sweep file is [campaign/sweep.yaml](campaign/sweep.yaml); every run is in campaign/runs/. "
-              "Rerunning the same command resumes; the figures below come from the results database.\n";
+              "Rerunning the same command resumes; the figures below come from the results database.";
+        if (s.solver == "modal")
+            md << " Every case ran with the **modal solver** (the linear modal model at the case's pose, "
+                  "docs/modal.md); `boresight verify` compares a case with the nonlinear run.";
+        md << "\n";
         r.leadMarkdown = md.str();
     });
 }

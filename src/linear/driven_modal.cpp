@@ -105,6 +105,20 @@ DrivenModalModel discretizeDriven(const ModalPlant& p, double T, const std::vect
         dm.Ddrive.col(j) = p.Dstatic.col(drives[j].input);
         dm.Rdrive.col(j) = p.residualPositions.col(drives[j].input);
     }
+    for (DrivenModalModel::Piece& pc : dm.pieces) {
+        const std::size_t n = static_cast<std::size_t>(nd * dm.modes);
+        pc.bf1.assign(n, 0.0);
+        pc.bf2 = pc.bi1 = pc.bi2 = pc.bf1;
+        for (int j = 0; j < nd; ++j)
+            for (int i = 0; i < dm.modes; ++i) {
+                const std::size_t k = static_cast<std::size_t>(j * dm.modes + i);
+                const double b = dm.Bdrive(i, j);
+                pc.bf1[k] = b * pc.rf1[static_cast<std::size_t>(j)](i);
+                pc.bf2[k] = b * pc.rf2[static_cast<std::size_t>(j)](i);
+                pc.bi1[k] = b * pc.ri1[static_cast<std::size_t>(j)](i);
+                pc.bi2[k] = b * pc.ri2[static_cast<std::size_t>(j)](i);
+            }
+    }
     dm.Cx.resize(p.numOutputs(), 2 * dm.modes);
     for (int i = 0; i < dm.modes; ++i) {
         dm.Cx.col(2 * i) = p.Cqm.col(i);
@@ -170,15 +184,18 @@ const Eigen::VectorXd& DrivenModalStepper::step(const Eigen::VectorXd& held, con
         const double *g1 = pc.g1.data(), *g2 = pc.g2.data();
         for (int i = 0; i < m; ++i) {
             const double e = x[2 * i], v = x[2 * i + 1];
-            double xe = a11[i] * e + a12[i] * v + g1[i] * g[i];
-            double xv = a21[i] * e + a22[i] * v + g2[i] * g[i];
-            for (int j = 0; j < nd; ++j) {
-                const double b = d.Bdrive(i, j);
-                xe += b * (pc.rf1[j](i) * tau_(j) + pc.ri1[j](i) * r_(j));
-                xv += b * (pc.rf2[j](i) * tau_(j) + pc.ri2[j](i) * r_(j));
+            x[2 * i] = a11[i] * e + a12[i] * v + g1[i] * g[i];
+            x[2 * i + 1] = a21[i] * e + a22[i] * v + g2[i] * g[i];
+        }
+        for (int j = 0; j < nd; ++j) {
+            const double tj = tau_(j), rj = r_(j);
+            const std::size_t o = static_cast<std::size_t>(j * m);
+            const double *f1 = pc.bf1.data() + o, *f2 = pc.bf2.data() + o, *i1 = pc.bi1.data() + o,
+                         *i2 = pc.bi2.data() + o;
+            for (int i = 0; i < m; ++i) {
+                x[2 * i] += f1[i] * tj + i1[i] * rj;
+                x[2 * i + 1] += f2[i] * tj + i2[i] * rj;
             }
-            x[2 * i] = xe;
-            x[2 * i + 1] = xv;
         }
         for (int j = 0; j < nd; ++j)
             if (d.drives[static_cast<std::size_t>(j)].lagS > 0)

@@ -42,6 +42,9 @@ struct DrivenModalModel {
         Eigen::VectorXd g1, g2;               // response to a held modal force
         std::vector<Eigen::VectorXd> rf1, rf2, ri1, ri2;  // per drive: response to its lag state / lag input
         std::vector<double> decay;            // per drive: exp(-duration / lag) (0 without lag)
+        // The same scaled by the modal input of each drive, flat (drive-major:
+        // [j * modes + i]) for the stepper: b_ij rf1_ij, b_ij rf2_ij, b_ij ri1_ij, b_ij ri2_ij.
+        std::vector<double> bf1, bf2, bi1, bi2;
     };
     std::vector<Piece> pieces;
     Eigen::MatrixXd Bheld;                    // modes x held inputs
