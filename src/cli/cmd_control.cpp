@@ -107,26 +107,11 @@ void runLinearize(const LinearizeArgs& a) {
     model::ModelSpec spec = a.ctl.model.load();
     control::ControlConfig control = a.ctl.load();
     auto sys = model::buildSystem(spec);
-    linear::ServoPlant plant =
-        linear::buildServoPlant(*sys, control, {units::degToRad(a.azimuth), units::degToRad(a.elevation)});
-    linear::ServoModel m = linear::closeServo(*sys, plant, control, a.loop == "open" ? a.axis : "");
-    lti::StateSpace s;
-    std::string in, out;
-    if (a.loop == "open") {
-        // L = -(encoder / loop_input): export with the sign folded in, so that
-        // L is the return ratio (margins from its frequency response, e.g.
-        // freqresp/bode in Octave; Octave's margin() is unreliable on a
-        // 76-state discrete model: docs/control.md).
-        s = lti::select(m.closedLoop, {m.input(a.axis + ".loop_input")}, {m.output(a.axis + ".encoder")});
-        s.C *= -1;
-        s.D *= -1;
-        in = a.axis + ".loop_input";
-        out = "-" + a.axis + ".encoder";
-    } else {
-        s = lti::select(m.closedLoop, {m.input(a.axis + ".command")}, {m.output(a.axis + ".encoder")});
-        in = a.axis + ".command";
-        out = a.axis + ".encoder";
-    }
+    const linear::AxisLoopModel lm = linear::calcAxisLoopModel(
+        *sys, control, {units::degToRad(a.azimuth), units::degToRad(a.elevation)}, a.axis, a.loop == "open");
+    const lti::StateSpace& s = lm.system;
+    const std::string& in = lm.input;
+    const std::string& out = lm.output;
     nlohmann::json j = {{"A", matrixJson(s.A)}, {"B", matrixJson(s.B)}, {"C", matrixJson(s.C)}, {"D", matrixJson(s.D)},
                         {"dt", s.dt},       {"input", in},          {"output", out},       {"loop", a.loop},
                         {"axis", a.axis},   {"elevation_deg", a.elevation},

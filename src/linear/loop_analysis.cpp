@@ -77,4 +77,27 @@ LoopAnalysis analyzeAxisLoop(const model::BuiltSystem& sys, const ServoPlant& pl
     return a;
 }
 
+AxisLoopModel calcAxisLoopModel(const model::BuiltSystem& sys, const control::ControlConfig& control,
+                                const AxisPose& pose, const std::string& axis, bool openLoop) {
+    const ServoPlant plant = buildServoPlant(sys, control, pose);
+    const ServoModel m = closeServo(sys, plant, control, openLoop ? axis : "");
+    AxisLoopModel r;
+    if (openLoop) {
+        // L = -(encoder / loop_input): exported with the sign folded in, so that
+        // L is the return ratio (margins from its frequency response, e.g.
+        // freqresp/bode in Octave; Octave's margin() is unreliable on a
+        // 76-state discrete model: docs/control.md).
+        r.system = lti::select(m.closedLoop, {m.input(axis + ".loop_input")}, {m.output(axis + ".encoder")});
+        r.system.C *= -1;
+        r.system.D *= -1;
+        r.input = axis + ".loop_input";
+        r.output = "-" + axis + ".encoder";
+    } else {
+        r.system = lti::select(m.closedLoop, {m.input(axis + ".command")}, {m.output(axis + ".encoder")});
+        r.input = axis + ".command";
+        r.output = axis + ".encoder";
+    }
+    return r;
+}
+
 }  // namespace boresight::linear

@@ -58,4 +58,17 @@ LoopAnalysis analyzeAxisLoop(const model::BuiltSystem& sys, const ServoPlant& pl
                              const control::ControlConfig& control, const std::string& axis,
                              const LoopAnalysisOptions& opt = {});
 
+/// One axis's SISO discrete state-space model for other tools (`boresight
+/// linearize`, the Python module). Open: L(z), the return ratio with the
+/// position loop of `axis` broken, from `<axis>.loop_input` to the encoder
+/// with the sign folded in (output "-<axis>.encoder"), so that its frequency
+/// response gives the margins. Closed: T(z) from `<axis>.command` to
+/// `<axis>.encoder`. Input and output in rad; signals: docs/control.md.
+struct AxisLoopModel {
+    lti::StateSpace system;     ///< discrete (dt = the control sample period)
+    std::string input, output;  ///< signal names as above
+};
+AxisLoopModel calcAxisLoopModel(const model::BuiltSystem& sys, const control::ControlConfig& control,
+                                const AxisPose& pose, const std::string& axis, bool openLoop);
+
 }  // namespace boresight::linear
