@@ -16,6 +16,33 @@ endif()
 option(BORESIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BORESIGHT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
+# --- Python module (python/, docs/python.md) ---
+# Built for Debian's /usr/bin/python3, which sees the python3-* packages
+# (numpy, pytest, pandas); the python3 first on PATH may be another build that
+# does not (a pyenv one on the development machines). Override with
+# -DPython3_EXECUTABLE=... . On by default when pybind11 and that Python with
+# numpy are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the boresight module is built for and tested with")
+endif()
+find_package(Python3 3.9 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND AND Python3_NumPy_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(_boresight_python_default ON)
+else()
+  set(_boresight_python_default OFF)
+  message(STATUS "boresight: Python module off: needs pybind11-dev, python3-dev and python3-numpy for "
+                 "${Python3_EXECUTABLE} (Python3 found: ${Python3_FOUND}, NumPy: ${Python3_NumPy_FOUND}, "
+                 "pybind11: ${pybind11_FOUND}); scripts/install-deps.sh installs them")
+endif()
+option(BORESIGHT_PYTHON "Build the Python module boresight (python/) into build/python" ${_boresight_python_default})
+if(BORESIGHT_PYTHON AND NOT _boresight_python_default)
+  message(FATAL_ERROR "BORESIGHT_PYTHON is ON but pybind11, Python3 (${Python3_EXECUTABLE}) with numpy or its "
+                      "development files were not found: install pybind11-dev python3-dev python3-numpy")
+endif()
+
 # --- Dependencies (all from Debian 12 packages; see scripts/install-deps.sh) ---
 find_package(Simbody REQUIRED)           # not pkg-config: it forces -std=c++11
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -64,6 +91,10 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-declarat
 add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 
 add_library(boresight STATIC)
+if(BORESIGHT_PYTHON)
+  # The Python module is a shared object that links the library.
+  set_target_properties(boresight PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 target_include_directories(boresight PUBLIC
   ${CMAKE_SOURCE_DIR}
   ${CMAKE_BINARY_DIR}/generated
@@ -104,6 +135,10 @@ if(BORESIGHT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(BORESIGHT_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(BORESIGHT_BUILD_BENCH)

@@ -14,11 +14,14 @@ packages=(
   ffmpeg gnuplot-nox
   libnlopt-cxx-dev
   libspectra-dev python3-numpy python3-h5py
+  pybind11-dev python3-dev
   ffmpeg gnuplot-nox libfreetype-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(octave octave-control)
+  # Python module tests (pandas: campaign results as a DataFrame; optional for the module itself)
+  packages+=(python3-pytest python3-pandas)
 fi
 
 missing=()
