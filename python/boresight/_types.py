@@ -21,3 +21,21 @@ class Mode:
     energy_share: Dict[str, float] = field(repr=False)
     shape: numpy.ndarray = field(repr=False)
     pointing_gain: Optional[Tuple[float, float]] = None
+
+
+@dataclass
+class LinearModel:
+    """A discrete SISO state-space model x[k+1] = A x[k] + B u[k], y[k] = C x[k] + D u[k] (``linearize()``).
+
+    Input and output in rad; dt is the control sample period (s). Unpacks as (A, B, C, D, dt).
+    """
+    A: numpy.ndarray
+    B: numpy.ndarray
+    C: numpy.ndarray
+    D: numpy.ndarray
+    dt: float
+    input: str
+    output: str
+
+    def __iter__(self):
+        return iter((self.A, self.B, self.C, self.D, self.dt))

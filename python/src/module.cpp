@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
     m.attr("git_commit") = boresight::kGitCommit;
     boresight::python::bindErrors(m);
     boresight::python::bindModel(m);
+    boresight::python::bindLinear(m);
 }
