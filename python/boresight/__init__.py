@@ -9,14 +9,15 @@ else are SI (rad, m, s, N m) except where a name says otherwise (``_deg``,
 import math as _math
 
 from . import _core
-from ._core import InputError, Model, RunError, load_model
+from ._core import InputError, Model, RunDirectory, RunError, RunResult, load_model, load_run, run
 from ._types import LinearModel, Mode
 
 __version__ = _core.__version__
 git_commit = _core.git_commit
 
 __all__ = [
-    "InputError", "RunError", "Model", "Mode", "LinearModel", "load_model", "modes", "margins", "bode", "linearize",
+    "InputError", "RunError", "Model", "Mode", "LinearModel", "RunResult", "RunDirectory",
+    "load_model", "modes", "margins", "bode", "linearize", "run", "load_run",
 ]
 
 _NON_FINITE = {"inf": _math.inf, "-inf": -_math.inf, "nan": _math.nan}

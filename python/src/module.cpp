@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
     boresight::python::bindErrors(m);
     boresight::python::bindModel(m);
     boresight::python::bindLinear(m);
+    boresight::python::bindRun(m);
 }
