@@ -7,17 +7,19 @@ else are SI (rad, m, s, N m) except where a name says otherwise (``_deg``,
 ``_hz``, ``_arcsec`` as in summary.json). Guide: docs/python.md.
 """
 import math as _math
+import os as _os
 
 from . import _core
 from ._core import InputError, Model, RunDirectory, RunError, RunResult, load_model, load_run, run
 from ._types import LinearModel, Mode
+from . import wind
 
 __version__ = _core.__version__
 git_commit = _core.git_commit
 
 __all__ = [
     "InputError", "RunError", "Model", "Mode", "LinearModel", "RunResult", "RunDirectory",
-    "load_model", "modes", "margins", "bode", "linearize", "run", "load_run",
+    "load_model", "modes", "margins", "bode", "linearize", "run", "load_run", "wind", "campaign", "results",
 ]
 
 _NON_FINITE = {"inf": _math.inf, "-inf": -_math.inf, "nan": _math.nan}
@@ -67,3 +69,45 @@ def linearize(model, axis, elevation_deg, loop="open", control=None, azimuth_deg
     ``A, B, C, D, dt = ...`` and ``control.ss(*model)`` builds the python-control system.
     """
     return _core.linearize(model, axis, float(elevation_deg), loop, control, float(azimuth_deg), list(overrides))
+
+
+def _executable(executable):
+    if executable:
+        return _os.fspath(executable)
+    if _os.environ.get("BORESIGHT_EXECUTABLE"):
+        return _os.environ["BORESIGHT_EXECUTABLE"]
+    from . import _paths
+    return _paths.BUILD_EXECUTABLE
+
+
+def campaign(sweep, out, workers=2, max_attempts=3, case_timeout_s=0.0, prune=False, quiet=True, executable=None):
+    """Run a sweep file into the campaign folder ``out``, as ``boresight campaign SWEEP --out OUT``.
+
+    Resumes what an earlier run left (done cases are kept). The cases run in ``workers`` worker
+    processes of the boresight executable (``executable``, else $BORESIGHT_EXECUTABLE, else
+    the one built or installed with this module). Ctrl-C raises KeyboardInterrupt (cases in
+    flight go back to pending). Returns results(out); failed cases have status "failed".
+    """
+    _core._campaign(_os.fspath(sweep), _os.fspath(out), int(workers), int(max_attempts), float(case_timeout_s),
+                    bool(prune), bool(quiet), _executable(executable))
+    return results(out)
+
+
+def results(out, as_dataframe=None):
+    """The cases of a campaign folder's results database, one row per case.
+
+    Columns as the database's ``cases`` table (docs/campaigns.md): id, name, sweep, status,
+    parameters (dict), the extracted case keys (elevation_deg, wind_speed_ms, ...), the 18 figures
+    in arcsec (pe_xel_dynamic, ...), timings, run_dir, summary (dict). A pandas DataFrame when
+    pandas is installed (as_dataframe=None) or asked for (True), else a list of dicts.
+    """
+    rows = _core._results(_os.fspath(out))
+    if as_dataframe is False:
+        return rows
+    try:
+        import pandas
+    except ImportError:
+        if as_dataframe:
+            raise
+        return rows
+    return pandas.DataFrame(rows)

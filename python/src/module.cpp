@@ -15,4 +15,6 @@ PYBIND11_MODULE(_core, m) {
     boresight::python::bindModel(m);
     boresight::python::bindLinear(m);
     boresight::python::bindRun(m);
+    boresight::python::bindWind(m);
+    boresight::python::bindCampaign(m);
 }
