@@ -77,7 +77,7 @@ def _executable(executable):
     if _os.environ.get("BORESIGHT_EXECUTABLE"):
         return _os.environ["BORESIGHT_EXECUTABLE"]
     from . import _paths
-    return _paths.BUILD_EXECUTABLE
+    return _paths.EXECUTABLE
 
 
 def campaign(sweep, out, workers=2, max_attempts=3, case_timeout_s=0.0, prune=False, quiet=True, executable=None):

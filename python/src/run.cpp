@@ -7,9 +7,9 @@
 // Runs release the GIL. Between progress chunks (at most 1 s simulated, see
 // sim::Run::advanceTo) the GIL is taken back to call the progress callback
 // and PyErr_CheckSignals(): Ctrl-C (KeyboardInterrupt) or an exception of the
-// callback stops the run by throwing out of the progress callback, which the
-// runner turns into the end of the run; the Python exception is then raised
-// and nothing is written.
+// callback stops the run by throwing StopRun out of the progress callback
+// (the runner ends the run with it, or lets it through); the Python exception
+// is then raised and nothing is written.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -74,11 +74,18 @@ struct RunResultHandle {
     }
 };
 
-RunResultHandle runArg(const py::handle& c, py::object duration, py::object out, py::object baseDir,
-                       py::object progress) {
+RunResultHandle runArg(const py::handle& c, py::object duration, py::object solver, py::object out,
+                       py::object baseDir, py::object progress) {
     const sim::CaseSpec spec = caseArg(c, baseDir);
     sim::PrepareOptions po;
     if (!duration.is_none()) po.durationS = duration.cast<double>();
+    if (!solver.is_none()) {  // as --solver of `boresight run`
+        const std::string name = solver.cast<std::string>();
+        sim::Solver sv;
+        if (!sim::parseSolverName(name, sv))
+            throw InputError("", "solver", "must be nonlinear or modal, got '" + name + "'");
+        po.solver = sv;
+    }
     std::optional<std::string> outDir;
     if (!out.is_none()) {
         outDir = pathArg(out);
@@ -88,16 +95,21 @@ RunResultHandle runArg(const py::handle& c, py::object duration, py::object out,
     auto run = std::make_shared<sim::CaseRun>();
     {
         py::gil_scoped_release release;
-        *run = sim::runCase(spec, [&](double t, double total, double wallS) {
-            py::gil_scoped_acquire acquire;
-            try {
-                if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-                if (!progress.is_none()) progress(t, total, wallS);
-            } catch (py::error_already_set& e) {
-                stopped = std::move(e);
-                throw StopRun();
-            }
-        }, po);
+        try {
+            *run = sim::runCase(spec, [&](double t, double total, double wallS) {
+                py::gil_scoped_acquire acquire;
+                try {
+                    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+                    if (!progress.is_none()) progress(t, total, wallS);
+                } catch (py::error_already_set& e) {
+                    stopped = std::move(e);
+                    throw StopRun();
+                }
+            }, po);
+        } catch (const StopRun&) {
+            // A runner that lets the callback's exception through (rather than
+            // ending the run with it): the same outcome, `stopped` is raised below.
+        }
     }
     if (stopped) throw *stopped;
     RunResultHandle h{run};
@@ -176,10 +188,12 @@ void bindRun(py::module_& m) {
                    std::to_string(h.result().simulatedS) + " s>";
         });
 
-    m.def("run", &runArg, py::arg("case"), py::arg("duration") = py::none(), py::arg("out") = py::none(),
+    m.def("run", &runArg, py::arg("case"), py::arg("duration") = py::none(), py::arg("solver") = py::none(),
+          py::arg("out") = py::none(),
           py::arg("base_dir") = py::none(), py::arg("progress") = py::none(),
           "Run a case (a case file path, or a dict with the case-file keys; relative paths in a dict resolve "
-          "against base_dir, default the current folder). duration: replaces duration_s (as --duration). out: "
+          "against base_dir, default the current folder). duration: replaces duration_s (as --duration). solver: "
+          "'nonlinear' or 'modal', replaces the case's solver (as --solver). out: "
           "also write the run directory there (checked before the run). progress(t, total, wall_s) is called "
           "between chunks. Ctrl-C raises KeyboardInterrupt and writes nothing.");
 

@@ -17,7 +17,10 @@ STATISTICS_RTOL = 1e-3
 
 
 def physics(summary):
-    return {k: v for k, v in summary.items() if k not in WALL_CLOCK_KEYS}
+    out = {k: v for k, v in summary.items() if k not in WALL_CLOCK_KEYS}
+    if "modal" in out:  # the modal solver's linearisation time is wall clock too
+        out["modal"] = {k: v for k, v in out["modal"].items() if k != "linearize_s"}
+    return out
 
 
 def test_run_equals_cli_bit_for_bit(tmp_path, mini_case_file):
@@ -162,3 +165,33 @@ def test_interrupted_run_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
     assert stopped_at[-1] < long_case["duration_s"]
     assert not out.exists()
     assert os.listdir(tmp_path) == []  # no partial directory beside it either
+
+
+def test_modal_solver_equals_cli(tmp_path, mini_case_file):
+    r = boresight.run(mini_case_file, solver="modal")
+    assert r.ok
+    run_cli("run", mini_case_file, "--quiet", "--solver", "modal", "--out", tmp_path / "cli")
+    assert physics(r.summary) == physics(json.loads((tmp_path / "cli" / "summary.json").read_text()))
+    # The case key does the same as the option.
+    assert physics(boresight.run(dict(MINI_CASE, solver="modal")).summary) == physics(r.summary)
+    assert physics(r.summary) != physics(boresight.run(mini_case_file).summary)
+    with pytest.raises(boresight.InputError) as e:
+        boresight.run(mini_case_file, solver="implicit")
+    assert e.value.where == "solver"
+
+
+def test_interrupted_modal_run_raises_keyboard_interrupt(tmp_path):
+    # The modal solver lets the callback's exception through (the nonlinear runner ends the
+    # run with it): both end in KeyboardInterrupt with nothing written.
+    out = tmp_path / "long-modal"
+    seen = []
+
+    def progress(t, total, wall):
+        seen.append(t)
+        if len(seen) == 2:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        boresight.run(dict(MINI_CASE, duration_s=600, name="long-modal"), solver="modal", out=out, progress=progress)
+    assert seen[-1] < 600
+    assert os.listdir(tmp_path) == []
