@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -91,17 +92,8 @@ void AtomicFile::commit() {
     committed_ = true;
 }
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::error_code ec;
-        std::string why = fs::exists(path, ec) ? "cannot be read" : "no such file";
-        throw InputError(path.string(), "", why);
-    }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+// The checked reader of src/common/input_file (regular file, bounded size).
+std::string readFile(const fs::path& path) { return readInputFile(path); }
 
 namespace {
 std::string hexDigest(const unsigned char* md, unsigned len) {

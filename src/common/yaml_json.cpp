@@ -4,15 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <regex>
+
+#include "src/common/number.hpp"
 
 namespace boresight {
 namespace {
-
-bool looksNumeric(const std::string& s) {
-    static const std::regex number(R"(^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$)");
-    return std::regex_match(s, number);
-}
 
 nlohmann::json canonicalScalar(const YAML::Node& n) {
     const std::string& s = n.Scalar();
@@ -22,7 +18,10 @@ nlohmann::json canonicalScalar(const YAML::Node& n) {
     std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
     if (lower == "true" || lower == "yes" || lower == "on") return true;
     if (lower == "false" || lower == "no" || lower == "off") return false;
-    if (looksNumeric(s)) return canonicalNumber(std::strtod(s.c_str(), nullptr));
+    double v = 0;
+    // A number too large for a double stays text: the typed check that reads
+    // it (YamlNode::asDouble) then names it.
+    if (parseDecimal(s, v) == NumberText::Finite) return canonicalNumber(v);
     return s;
 }
 

@@ -7,6 +7,8 @@
 #include "src/common/format.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
+#include "src/common/number.hpp"
 
 namespace boresight {
 
@@ -15,10 +17,57 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& path) {
     return loadString(text, path.string());
 }
 
+namespace {
+
+/// Limits of a YAML document with its aliases expanded (docs/reliability.md).
+constexpr std::size_t kMaxYamlNodes = 2000000;
+constexpr std::size_t kMaxYamlScalarBytes = std::size_t(256) << 20;
+
+/// yaml-cpp shares an aliased node instead of copying it, so a few lines of
+/// anchors and aliases can stand for billions of nodes that every later walk
+/// (conversion to JSON, cloning, emitting) would visit. Count the nodes and
+/// scalar bytes as those walks see them, aliases expanded, and stop at the
+/// limits before any of them runs.
+void checkExpandedSize(const YAML::Node& root, const std::string& label) {
+    std::size_t nodes = 0, bytes = 0;
+    std::vector<YAML::Node> stack{root};
+    while (!stack.empty()) {
+        YAML::Node n = stack.back();
+        stack.pop_back();
+        if (++nodes > kMaxYamlNodes)
+            throw InputError(label, "line " + std::to_string(n.Mark().line + 1),
+                             "the document expands to more than " + std::to_string(kMaxYamlNodes) +
+                                 " nodes (aliases counted as copies); a YAML alias bomb?");
+        switch (n.Type()) {
+            case YAML::NodeType::Scalar:
+                bytes += n.Scalar().size();
+                if (bytes > kMaxYamlScalarBytes)
+                    throw InputError(label, "line " + std::to_string(n.Mark().line + 1),
+                                     "the document expands to more than " + describeByteSize(kMaxYamlScalarBytes) +
+                                         " of text (aliases counted as copies)");
+                break;
+            case YAML::NodeType::Sequence:
+                for (const auto& c : n) stack.push_back(c);
+                break;
+            case YAML::NodeType::Map:
+                for (const auto& kv : n) {
+                    stack.push_back(kv.first);
+                    stack.push_back(kv.second);
+                }
+                break;
+            default: break;
+        }
+    }
+}
+
+}  // namespace
+
 YamlNode YamlNode::loadString(const std::string& text, const std::string& label) {
+    checkUtf8(text, label);
     try {
         YAML::Node root = YAML::Load(text);
         if (!root || root.IsNull()) throw InputError(label, "", "the file is empty");
+        checkExpandedSize(root, label);
         return YamlNode(root, label, "");
     } catch (const YAML::Exception& e) {
         std::string where = e.mark.is_null() ? "" : "line " + std::to_string(e.mark.line + 1);
@@ -73,34 +122,39 @@ YamlNode YamlNode::operator[](std::size_t i) const {
 std::vector<std::string> YamlNode::keys() const {
     std::vector<std::string> k;
     if (!node_.IsMap()) return k;
-    for (const auto& kv : node_) k.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) {
+        if (!kv.first.IsScalar()) YamlNode(kv.first, file_, path_).fail("a key must be text, not a list or a mapping");
+        k.push_back(kv.first.Scalar());
+    }
     return k;
 }
 
 double YamlNode::asDouble() const {
     if (!node_.IsScalar()) fail("expected a number");
-    const std::string s = node_.Scalar();
-    try {
-        std::size_t used = 0;
-        double v = std::stod(s, &used);
-        if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-        return v;
-    } catch (const std::exception&) {
-        fail("expected a number, got '" + s + "'");
+    const std::string& s = node_.Scalar();
+    double v = 0;
+    switch (parseDecimal(s, v)) {
+        case NumberText::Finite: return v;
+        case NumberText::OutOfRange: fail("the number " + quoteForMessage(s) + " is too large for a double");
+        case NumberText::NotNumber: break;
     }
+    fail("expected a number, got " + quoteForMessage(s));
 }
 
 long long YamlNode::asInt() const {
     if (!node_.IsScalar()) fail("expected an integer");
-    const std::string s = node_.Scalar();
-    try {
-        std::size_t used = 0;
-        long long v = std::stoll(s, &used);
-        if (used != s.size()) throw std::invalid_argument(s);
-        return v;
-    } catch (const std::exception&) {
-        fail("expected an integer, got '" + s + "'");
+    const std::string& s = node_.Scalar();
+    // [+-]? digits, at most 18 of them (every such value fits a long long).
+    std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+    const std::size_t digits = s.size() - i;
+    bool ok = digits >= 1 && digits <= 18;
+    long long v = 0;
+    for (; ok && i < s.size(); ++i) {
+        ok = s[i] >= '0' && s[i] <= '9';
+        v = 10 * v + (s[i] - '0');
     }
+    if (!ok) fail("expected an integer (at most 18 digits), got " + quoteForMessage(s));
+    return s[0] == '-' ? -v : v;
 }
 
 bool YamlNode::asBool() const {
@@ -109,7 +163,7 @@ bool YamlNode::asBool() const {
     std::transform(s.begin(), s.end(), s.begin(), ::tolower);
     if (s == "true" || s == "yes" || s == "on") return true;
     if (s == "false" || s == "no" || s == "off") return false;
-    fail("expected true or false, got '" + node_.Scalar() + "'");
+    fail("expected true or false, got " + quoteForMessage(node_.Scalar()));
 }
 
 std::string YamlNode::asString() const {
@@ -171,7 +225,8 @@ std::string YamlNode::getString(const std::string& key, const std::string& fallb
 void YamlNode::rejectUnknownKeys(const std::vector<std::string>& allowed) const {
     if (!node_.IsMap()) return;
     for (const auto& kv : node_) {
-        std::string k = kv.first.as<std::string>();
+        if (!kv.first.IsScalar()) YamlNode(kv.first, file_, path_).fail("a key must be text, not a list or a mapping");
+        std::string k = kv.first.Scalar();
         if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
             std::string list;
             for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
