@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/common/input_file.hpp"
 #include "src/common/error.hpp"
 
 namespace boresight::viz {
@@ -130,6 +131,7 @@ TriMesh makeSphere(double r, const Vec4& rgba, int slices, int stacks) {
 TriMesh loadMeshFile(const std::string& path, const Vec3& scale, const Vec4& rgba, bool forceColor) {
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                            aiProcess_PreTransformVertices | aiProcess_SortByPType;
+    checkInputFile(path, kMaxInputFileBytes, "mesh");  // a regular file of bounded size, before assimp opens it
     const aiScene* scene = aiImportFile(path.c_str(), flags);
     if (!scene) throw InputError(path, "", std::string("cannot load mesh: ") + aiGetErrorString());
     TriMesh out;

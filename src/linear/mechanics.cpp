@@ -102,9 +102,18 @@ Eigen::VectorXd generalizedForce(const BuiltSystem& sys, const SimTK::State& s0,
     return -toEigen(residual);
 }
 
+/// Equilibrium, linearisation, modes and runs need something that moves.
+static void requireDegreesOfFreedom(const BuiltSystem& sys, const SimTK::State& s) {
+    if (s.getNU() == 0)
+        throw InputError(sys.spec().file, "",
+                         "the model has no degrees of freedom (every joint is fixed and there are no beams, "
+                         "compliances or superelements): nothing can move");
+}
+
 MechanicalModel linearizeMechanics(const BuiltSystem& sys, const SimTK::State& s0) {
     SimTK::State s = s0;
     sys.system.realize(s, SimTK::Stage::Velocity);
+    requireDegreesOfFreedom(sys, s);
     const int n = s.getNU();
     MechanicalModel m;
     SimTK::Matrix Ms;
@@ -132,6 +141,7 @@ MechanicalModel linearizeMechanics(const BuiltSystem& sys, const SimTK::State& s
 
 Equilibrium findEquilibrium(const BuiltSystem& sys, const AxisPose& pose, const EquilibriumOptions& opt) {
     SimTK::State s = poseState(sys, pose, opt.initial);
+    requireDegreesOfFreedom(sys, s);
     const int n = s.getNU();
     // Motor dofs are replaced by the encoder condition; their force residual
     // is carried by the holding torque.

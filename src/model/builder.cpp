@@ -156,20 +156,23 @@ std::map<std::string, Transform> computeReferencePoses(const ModelSpec& spec) {
     for (const auto& b : spec.beams)
         if (!b.child.empty() && !b.closesLoop) children[b.parent].push_back({nullptr, &b});
     std::map<std::string, Transform> X_G;
-    std::function<void(const std::string&)> visit = [&](const std::string& link) {
+    X_G[spec.rootLink] = Transform();
+    // Parents before children; an explicit stack, as a chain may be as long as the body limit.
+    std::vector<std::string> stack{spec.rootLink};
+    while (!stack.empty()) {
+        const std::string link = stack.back();
+        stack.pop_back();
         for (const auto& e : children[link]) {
             if (e.joint) {
                 X_G[e.joint->child] = X_G[link] * e.joint->X_PJ;
-                visit(e.joint->child);
+                stack.push_back(e.joint->child);
             } else {
                 const BeamSpec& b = *e.beam;
                 X_G[b.child] = X_G[link] * b.X_PB * alongX(b.length) * (b.hasChildOrigin ? b.X_EC : Transform());
-                visit(b.child);
+                stack.push_back(b.child);
             }
         }
-    };
-    X_G[spec.rootLink] = Transform();
-    visit(spec.rootLink);
+    }
     return X_G;
 }
 
@@ -261,9 +264,20 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
         mobilitySprings.push_back(s);
     };
 
-    std::function<void(const std::string&, MobilizedBody&)> visit = [&](const std::string& link,
-                                                                         MobilizedBody& parentBody) {
-        for (const TreeEdge& e : children[link]) {
+    // Depth-first over the tree in file order, as a recursion would go, with an
+    // explicit stack (a chain may be as long as the body limit): each frame is
+    // a link, its body and the next of its edges to add.
+    struct Frame {
+        std::string link;
+        MobilizedBody body;
+        std::size_t next = 0;
+    };
+    std::vector<Frame> stack;
+    // Adds the bodies of one tree edge; returns true and sets (childLink,
+    // childBody) when the edge ends in a link whose own edges follow.
+    auto addEdge = [&](const TreeEdge& e, MobilizedBody& parentBody, std::string& childLink,
+                       MobilizedBody& childBody) -> bool {
+        {
             if (e.joint) {
                 const JointSpec& j = *e.joint;
                 SimTK::Body body = linkBodyInfo(j.child);
@@ -319,7 +333,9 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
                 }
                 addBody(j.child, BodyKind::Link, j.child, child, linkMass[j.child].m);
                 bs.linkBodies[j.child] = child.getMobilizedBodyIndex();
-                visit(j.child, child);
+                childLink = j.child;
+                childBody = child;
+                return true;
             } else {
                 const BeamSpec& b = *e.beam;
                 const BeamElement& el = elements[b.name];
@@ -351,16 +367,31 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
                     bushingSpring(last, el.K, el.D);
                     addBody(b.child, BodyKind::Link, b.child, last, linkMass[b.child].m);
                     bs.linkBodies[b.child] = last.getMobilizedBodyIndex();
-                    visit(b.child, last);
+                    childLink = b.child;
+                    childBody = last;
+                    return true;
                 }
             }
         }
+        return false;
     };
 
     MobilizedBody::Weld root(matter.Ground(), Transform(), linkBodyInfo(spec.rootLink), Transform());
     addBody(spec.rootLink, BodyKind::Link, spec.rootLink, root, linkMass[spec.rootLink].m);
     bs.linkBodies[spec.rootLink] = root.getMobilizedBodyIndex();
-    visit(spec.rootLink, root);
+    stack.push_back({spec.rootLink, root, 0});
+    while (!stack.empty()) {
+        const std::vector<TreeEdge>& edges = children[stack.back().link];
+        if (stack.back().next >= edges.size()) {
+            stack.pop_back();
+            continue;
+        }
+        const TreeEdge& e = edges[stack.back().next++];
+        MobilizedBody parentBody = stack.back().body;
+        std::string childLink;
+        MobilizedBody childBody;
+        if (addEdge(e, parentBody, childLink, childBody)) stack.push_back({childLink, childBody, 0});
+    }
 
     // Loop-closing beams: interior nodes hang on the parent, the last element
     // is a frame spring onto the already-placed child.

@@ -19,6 +19,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 #include "src/model/craig_bampton.hpp"
 #include "src/model/xml_util.hpp"
 
@@ -102,11 +103,11 @@ std::mutex& urdfdomMutex() {
 // ---------------------------------------------------------------------------
 // Overrides on the XML document.
 
-void applyOverrides(const Doc& doc, TiXmlElement* root, const std::vector<Override>& overrides) {
+void applyOverrides(Doc& doc, TiXmlElement* root, const std::vector<Override>& overrides) {
     for (const auto& ov : overrides) {
         auto at = ov.path.rfind('@');
         if (at == std::string::npos || at + 1 >= ov.path.size())
-            throw InputError(doc.file, "override '" + ov.path + "'", "expected ELEMENT[NAME]/...@ATTRIBUTE");
+            throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'", "expected ELEMENT[NAME]/...@ATTRIBUTE");
         std::string attr = ov.path.substr(at + 1);
         std::vector<std::string> parts;
         {
@@ -116,12 +117,12 @@ void applyOverrides(const Doc& doc, TiXmlElement* root, const std::vector<Overri
                 if (!seg.empty()) parts.push_back(seg);
         }
         if (parts.empty())
-            throw InputError(doc.file, "override '" + ov.path + "'", "expected ELEMENT[NAME]/...@ATTRIBUTE");
+            throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'", "expected ELEMENT[NAME]/...@ATTRIBUTE");
         std::string tag = parts[0], pattern = "*";
         auto lb = tag.find('[');
         if (lb != std::string::npos) {
             if (tag.back() != ']')
-                throw InputError(doc.file, "override '" + ov.path + "'", "unbalanced [ ] in '" + parts[0] + "'");
+                throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'", "unbalanced [ ] in '" + parts[0] + "'");
             pattern = tag.substr(lb + 1, tag.size() - lb - 2);
             tag = tag.substr(0, lb);
         }
@@ -140,7 +141,7 @@ void applyOverrides(const Doc& doc, TiXmlElement* root, const std::vector<Overri
                 const auto clb = ctag.find('[');
                 if (clb != std::string::npos) {
                     if (ctag.back() != ']')
-                        throw InputError(doc.file, "override '" + ov.path + "'", "unbalanced [ ] in '" + parts[i] + "'");
+                        throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'", "unbalanced [ ] in '" + parts[i] + "'");
                     cpat = ctag.substr(clb + 1, ctag.size() - clb - 2);
                     ctag = ctag.substr(0, clb);
                 }
@@ -158,13 +159,16 @@ void applyOverrides(const Doc& doc, TiXmlElement* root, const std::vector<Overri
                 targets = next;
             }
             if (targets.empty())
-                throw InputError(doc.file, "override '" + ov.path + "'",
+                throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'",
                                  "element " + xml::describe(el) + " has no child path matching the override");
-            for (TiXmlElement* target : targets) target->SetAttribute(attr, ov.value);
+            for (TiXmlElement* target : targets) {
+                target->SetAttribute(attr, ov.value);
+                doc.overridden[{target, attr}] = {ov.origin.empty() ? doc.file : ov.origin, ov.path + "=" + ov.value};
+            }
             ++matched;
         }
         if (matched == 0)
-            throw InputError(doc.file, "override '" + ov.path + "'",
+            throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'",
                              "no <" + tag + "> element with name matching '" + pattern + "'");
     }
 }
@@ -238,9 +242,11 @@ std::string resolveMesh(const std::string& uri, const std::string& baseDir) {
 class Parser {
 public:
     Parser(std::string label, std::string baseDir, const ParseOptions& opt)
-        : doc_{std::move(label)}, baseDir_(std::move(baseDir)), opt_(opt) {}
+        : doc_{std::move(label), {}}, baseDir_(std::move(baseDir)), opt_(opt) {}
 
     ModelSpec parse(const std::string& text) {
+        checkUtf8(text, doc_.file);
+        xml::checkDocumentShape(doc_, text);  // depth, counts, one root: before TinyXML recurses
         TiXmlDocument xmlDoc;
         xmlDoc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
         if (xmlDoc.Error()) {
@@ -249,8 +255,15 @@ public:
         }
         TiXmlElement* root = xmlDoc.RootElement();
         if (!root || root->ValueStr() != "robot")
-            throw InputError(doc_.file, "", "the root element must be <robot>");
+            throw InputError(doc_.file, root ? "line " + std::to_string(root->Row()) : "",
+                             "the root element must be <robot>");
+        for (const TiXmlNode* n = root->NextSibling(); n; n = n->NextSibling())
+            if (n->ToElement() || n->ToText())
+                throw InputError(doc_.file, "line " + std::to_string(n->Row()),
+                                 "content after the root element </robot>; a model file has exactly one <robot>");
+        xml::checkSingletonChildren(doc_, root);
         applyOverrides(doc_, root, opt_.overrides);
+        xml::checkNumericAttributes(doc_, root);  // finite, plausible magnitudes, before urdfdom reads them
 
         spec_.file = doc_.file;
         spec_.directory = fs::absolute(baseDir_).lexically_normal().string();
@@ -334,16 +347,25 @@ private:
             parentOf[j.child] = &j;
         }
         // Cycles: walking up from any link must end at a link without parent.
+        // Links whose walk already ended are marked, so each is walked once.
+        std::map<std::string, int> state;  // 1: on the current walk, 2: reaches a root
         for (const auto& name : linkOrder_) {
-            std::set<std::string> seen;
+            std::vector<std::string> walk;
             std::string cur = name;
-            while (parentOf.count(cur)) {
-                if (!seen.insert(cur).second)
+            while (true) {
+                int& st = state[cur];
+                if (st == 2) break;
+                if (st == 1)
                     xml::fail(doc_, parentOf[cur]->el,
                               "loop in standard joints through link '" + cur +
                                   "'; URDF joints must form a tree, close loops with <bs:closure>");
-                cur = parentOf[cur]->parent;
+                st = 1;
+                walk.push_back(cur);
+                auto up = parentOf.find(cur);
+                if (up == parentOf.end()) break;
+                cur = up->second->parent;
             }
+            for (const auto& w : walk) state[w] = 2;
         }
         parentOf_ = parentOf;
     }
@@ -352,6 +374,7 @@ private:
     // fixed joint so that urdfdom sees one tree; the builder replaces it by the beam.
     void addSyntheticJoints(TiXmlElement* root) {
         std::set<std::string> hasParent;
+        std::map<std::string, const TiXmlElement*> beamOfChild;
         for (const auto& j : rawJoints_) hasParent.insert(j.child);
         for (const TiXmlElement* el = root->FirstChildElement("bs:beam"); el;
              el = el->NextSiblingElement("bs:beam")) {
@@ -366,13 +389,9 @@ private:
                 loopBeams_.insert(name);
                 continue;
             }
-            // A beam must not make a cycle of tree edges: the parent must not
-            // descend from the child.
-            if (isTreeAncestor(child, parent))
-                xml::fail(doc_, el, "beam '" + name + "': link '" + child + "' is an ancestor of '" + parent +
-                                        "'; a beam cannot be the tree parent of its own ancestor");
             hasParent.insert(child);
             beamTreeParent_[child] = parent;
+            beamOfChild[child] = el;
             TiXmlElement j("joint");
             j.SetAttribute("name", syntheticJointName(name));
             j.SetAttribute("type", "fixed");
@@ -383,6 +402,50 @@ private:
             j.InsertEndChild(p);
             j.InsertEndChild(c);
             root->InsertEndChild(j);
+        }
+        // A beam must not make a cycle of tree edges (its parent descending
+        // from its child): one walk up from each link, each link walked once.
+        {
+            auto up = [&](const std::string& link, std::string& parent) {
+                auto j = parentOf_.find(link);
+                if (j != parentOf_.end()) {
+                    parent = j->second->parent;
+                    return true;
+                }
+                auto b = beamTreeParent_.find(link);
+                if (b == beamTreeParent_.end()) return false;
+                parent = b->second;
+                return true;
+            };
+            std::map<std::string, int> state;  // 1: on the current walk, 2: reaches the root
+            for (const auto& name : linkOrder_) {
+                std::vector<std::string> walk;
+                std::string cur = name, next;
+                while (true) {
+                    int& st = state[cur];
+                    if (st == 2) break;
+                    if (st == 1) {
+                        // On a cycle, which has a beam edge (standard joints form a tree): name it.
+                        std::string x = cur;
+                        do {
+                            if (beamOfChild.count(x)) {
+                                const TiXmlElement* bel = beamOfChild.at(x);
+                                xml::fail(doc_, bel, "beam '" + xml::optString(bel, "name", "") + "': link '" + x +
+                                                         "' is an ancestor of '" + beamTreeParent_.at(x) +
+                                                         "'; a beam cannot be the tree parent of its own ancestor");
+                            }
+                            up(x, next);
+                            x = next;
+                        } while (x != cur);
+                        xml::fail(doc_, nullptr, "loop in the tree through link '" + cur + "'");
+                    }
+                    st = 1;
+                    walk.push_back(cur);
+                    if (!up(cur, next)) break;
+                    cur = next;
+                }
+                for (const auto& w : walk) state[w] = 2;
+            }
         }
         // Exactly one root.
         std::vector<std::string> roots;
@@ -398,19 +461,6 @@ private:
                                                  "link, which is fixed to the site frame");
         }
         spec_.rootLink = roots[0];
-    }
-
-    bool isTreeAncestor(const std::string& maybeAncestor, std::string link) const {
-        for (int guard = 0; guard < 100000; ++guard) {
-            auto it = parentOf_.find(link);
-            std::string up;
-            if (it != parentOf_.end()) up = it->second->parent;
-            else if (beamTreeParent_.count(link)) up = beamTreeParent_.at(link);
-            else return false;
-            if (up == maybeAncestor) return true;
-            link = up;
-        }
-        return false;
     }
 
     static std::string syntheticJointName(const std::string& beam) { return "__bs_beam__" + beam; }
@@ -560,6 +610,7 @@ private:
                 out.kind = GeometryKind::Mesh;
                 out.meshUri = m.filename;
                 out.meshFile = resolveMesh(m.filename, baseDir_);
+                requireInsideModelTree(el, "link '" + link + "': mesh '" + m.filename + "'", out.meshFile);
                 out.meshScale = SimTK::Vec3(m.scale.x, m.scale.y, m.scale.z);
                 if (!fs::is_regular_file(out.meshFile)) {
                     std::string msg = "link '" + link + "': mesh file '" + m.filename + "' not found (looked for " +
@@ -574,6 +625,23 @@ private:
             }
         }
         return false;
+    }
+
+    /// Files a model references (meshes, superelement data) must lie inside
+    /// the model's folder tree, symlinks resolved: a model from elsewhere
+    /// must not make the program read /etc/passwd or a device.
+    void requireInsideModelTree(const TiXmlElement* el, const std::string& what, const std::string& path) const {
+        std::error_code ec;
+        const fs::path root = fs::weakly_canonical(fs::absolute(baseDir_), ec);
+        if (ec) xml::fail(doc_, el, what + ": cannot resolve the model folder " + baseDir_ + ": " + ec.message());
+        const fs::path resolved = fs::weakly_canonical(fs::path(path), ec);
+        if (ec) xml::fail(doc_, el, what + ": cannot resolve " + path + ": " + ec.message());
+        auto r = root.begin(), p = resolved.begin();
+        for (; r != root.end() && p != resolved.end(); ++r, ++p)
+            if (*r != *p) break;
+        if (r != root.end() && !(r->empty() && std::next(r) == root.end()))
+            xml::fail(doc_, el, what + " resolves to " + resolved.string() + ", outside the model's folder " +
+                                    root.string() + "; a model may only reference files inside its own folder tree");
     }
 
     // Pass 3: bs: extension elements.
@@ -745,6 +813,7 @@ private:
             se.dataFile = xml::requireString(doc_, data, "file");
             fs::path p(se.dataFile);
             se.dataPath = (p.is_absolute() ? p : fs::path(baseDir_) / p).lexically_normal().string();
+            requireInsideModelTree(data, what + "data file '" + se.dataFile + "'", se.dataPath);
             if (const TiXmlElement* itf = xml::child(el, "interface")) se.interfaceLine = itf->Row();
             return se;
         }
@@ -1009,7 +1078,7 @@ Override parseOverride(const std::string& text, const std::string& origin) {
         text.find('@') > eq)
         throw InputError(origin, "override '" + text + "'",
                          "expected ELEMENT[NAME]/...@ATTRIBUTE=VALUE, e.g. bs:beam[leg_*]/section@area=0.05");
-    return {text.substr(0, eq), text.substr(eq + 1)};
+    return {text.substr(0, eq), text.substr(eq + 1), origin};
 }
 
 ModelSpec loadModelSpecFromString(const std::string& xmlText, const std::string& label,
@@ -1024,14 +1093,21 @@ ModelSpec loadModelSpecFromString(const std::string& xmlText, const std::string&
 namespace {
 /// Model files may be gzip-compressed (*.gz), as third-party URDFs often are.
 std::string readModelText(const std::string& path) {
-    if (path.size() < 3 || path.compare(path.size() - 3, 3, ".gz") != 0) return readFile(path);
-    readFile(path);  // same "no such file" / "cannot be read" errors as plain files
+    if (path.size() < 3 || path.compare(path.size() - 3, 3, ".gz") != 0) return readInputFile(path);
+    checkInputFile(path);  // same errors as plain files: no such file, not a regular file, too large
     gzFile gz = gzopen(path.c_str(), "rb");
     if (!gz) throw InputError(path, "", "cannot open gzip file");
     std::string text;
     char buf[65536];
     int n;
-    while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+    while ((n = gzread(gz, buf, sizeof buf)) > 0) {
+        if (text.size() + static_cast<std::size_t>(n) > kMaxInputFileBytes) {
+            gzclose(gz);
+            throw InputError(path, "", "decompresses to more than " + describeByteSize(kMaxInputFileBytes) +
+                                           ", the limit of a model file");
+        }
+        text.append(buf, static_cast<std::size_t>(n));
+    }
     int err = 0;
     const char* msg = gzerror(gz, &err);
     std::string why = err < 0 ? msg : "";
@@ -1049,7 +1125,9 @@ ModelSpec loadModelSpec(const std::string& path, const ParseOptions& options) {
 
 ModelSpec loadModel(const std::string& path, const std::vector<std::string>& overrides, const std::string& origin,
                     ParseOptions options) {
-    for (const auto& o : overrides) options.overrides.push_back(parseOverride(o, origin));
+    for (std::size_t i = 0; i < overrides.size(); ++i)
+        options.overrides.push_back(
+            parseOverride(overrides[i], overrides.size() == 1 ? origin : origin + "[" + std::to_string(i) + "]"));
     return loadModelSpec(path, options);
 }
 

@@ -22,6 +22,7 @@ enum class MissingMeshPolicy {
 struct Override {
     std::string path;   // ELEMENT[NAME]/...@ATTRIBUTE
     std::string value;
+    std::string origin;  // where it was written ("case.yaml: overrides[0]", "--set"), for messages
 };
 
 /// Parse "PATH=VALUE"; throws InputError naming `origin` if malformed.

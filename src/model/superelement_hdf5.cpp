@@ -6,6 +6,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 
 namespace boresight::model {
 
@@ -50,6 +51,12 @@ RowMatrix readMatrix(H5::H5File& f, const std::string& name, const std::string& 
                                           std::to_string(expectRank));
     hsize_t dims[2] = {1, 1};
     sp.getSimpleExtentDims(dims);
+    // A dataset's extent is a header field: bound it before allocating (a
+    // superelement has at most a few thousand degrees of freedom).
+    constexpr hsize_t kMaxDim = 100000, kMaxValues = hsize_t(1) << 27;  // 1 GiB of doubles
+    if (dims[0] > kMaxDim || dims[1] > kMaxDim || dims[0] * dims[1] > kMaxValues)
+        throw InputError(path, where, "dataset " + name + " is " + std::to_string(dims[0]) + " x " +
+                                          std::to_string(dims[1]) + ", larger than a superelement can be");
     RowMatrix m(static_cast<Eigen::Index>(dims[0]), expectRank == 2 ? static_cast<Eigen::Index>(dims[1]) : 1);
     if (m.size() > 0) ds.read(m.data(), H5::PredType::NATIVE_DOUBLE);
     return m;
@@ -65,7 +72,9 @@ void writeMatrix(H5::Group& g, const char* name, const RowMatrix& m, int rank, c
 }  // namespace
 
 ReducedSuperelement readSuperelementHdf5(const std::string& path, const std::string& where) {
-    if (!std::filesystem::exists(path)) throw InputError(path, where, "superelement data file not found");
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path, where, "superelement data file not found");
+    checkInputFile(path, kMaxInputFileBytes, where.empty() ? "superelement data file" : where + ": superelement data file");
     ReducedSuperelement r;
     r.source = path;
     try {

@@ -9,16 +9,23 @@
 #include <sstream>
 
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/model/parser.hpp"
 
 namespace boresight::model {
 namespace {
 
-std::string num(double v) {
-    std::ostringstream ss;
-    ss << v;
-    return ss.str();
-}
+std::string num(double v) { return formatGeneral(v); }
+
+// Plausible lower bounds (the upper ones are magnitudes checked on the XML
+// attributes, xml::checkNumericAttributes); docs/model-format.md.
+constexpr double kMinMass = 1e-9;          // kg
+constexpr double kMaxMass = 1e9;           // kg
+constexpr double kMinLength = 1e-6;        // m, beam length
+constexpr double kMinArea = 1e-12;         // m^2
+constexpr double kMinSecondMoment = 1e-24; // m^4
+constexpr double kMinModulus = 1e3;        // Pa
+constexpr std::size_t kMaxBodies = 100000; // links, beam nodes and rotors
 
 std::string at(const std::string& kind, const std::string& name, int line) {
     std::string s = line > 0 ? "line " + std::to_string(line) + ": " : "";
@@ -28,6 +35,13 @@ std::string at(const std::string& kind, const std::string& name, int line) {
 void checkInertia(const ModelSpec& spec, const LinkSpec& l, InertiaCheck mode) {
     const std::string where = at("link", l.name, l.line);
     if (!(l.mass > 0)) throw InputError(spec.file, where, "mass must be > 0 kg (got " + num(l.mass) + ")");
+    if (!(l.mass >= kMinMass && l.mass <= kMaxMass))
+        throw InputError(spec.file, where, "mass " + num(l.mass) + " kg is outside the plausible range [" +
+                                               num(kMinMass) + ", " + num(kMaxMass) + "] kg");
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(l.p_LC[i]) <= 1e4))
+            throw InputError(spec.file, where, "centre of mass at " + num(l.p_LC[i]) +
+                                                   " m is outside the plausible range [-1e+04, 1e+04] m");
     const SimTK::Mat33& I = l.I_C_L;
     Eigen::Matrix3d M;
     for (int i = 0; i < 3; ++i)
@@ -90,18 +104,43 @@ void validateSpec(const ModelSpec& spec, InertiaCheck inertiaMode) {
 
     for (const auto& se : spec.superelements) beamMassAt[se.link] += 1.0;  // a superelement carries mass
 
+    // Bodies Simbody will get: links, beam nodes, drive rotors.
+    std::size_t bodies = spec.links.size();
+    for (const auto& b : spec.beams) bodies += static_cast<std::size_t>(std::max(b.segments, 1));
+    for (const auto& j : spec.joints) bodies += j.drive ? 1 : 0;
+    if (bodies > kMaxBodies)
+        throw InputError(spec.file, "", "the model has " + std::to_string(bodies) + " bodies (links, beam nodes, "
+                                        "rotors), more than the limit of " + std::to_string(kMaxBodies));
+
+    // Mass of each link's subtree, children before parents (no recursion:
+    // a chain may be as long as the body limit).
+    std::map<std::string, double> subtreeMass;
+    {
+        std::map<std::string, std::string> parentOf;
+        for (const auto& [p, cs] : children)
+            for (const auto& c : cs) parentOf.emplace(c, p);
+        std::vector<std::string> order;
+        std::set<std::string> seen;
+        for (const auto& l : spec.links)
+            if (!parentOf.count(l.name) && seen.insert(l.name).second) order.push_back(l.name);
+        for (std::size_t i = 0; i < order.size(); ++i)
+            for (const auto& c : children[order[i]])
+                if (seen.insert(c).second) order.push_back(c);
+        for (auto it = order.rbegin(); it != order.rend(); ++it) {
+            const LinkSpec* ls = links.count(*it) ? links[*it] : nullptr;
+            double& m = subtreeMass[*it];
+            m += (ls && ls->hasInertial ? ls->mass : 0.0) + beamMassAt[*it];
+            auto up = parentOf.find(*it);
+            if (up != parentOf.end()) subtreeMass[up->second] += m;
+        }
+    }
+
     for (const auto& l : spec.links) {
         if (l.hasInertial) {
             checkInertia(spec, l, inertiaMode);
         } else if (movable[l.name]) {
             // A massless body on a moving joint needs mass somewhere outboard.
-            std::function<double(const std::string&)> subtreeMass = [&](const std::string& n) {
-                const LinkSpec* ls = links[n];
-                double m = (ls && ls->hasInertial ? ls->mass : 0.0) + beamMassAt[n];
-                for (const auto& c : children[n]) m += subtreeMass(c);
-                return m;
-            };
-            if (!(subtreeMass(l.name) > 0))
+            if (!(subtreeMass[l.name] > 0))
                 throw InputError(spec.file, at("link", l.name, l.line),
                                  "has no <inertial> (no mass) but moves on its joint and carries no massive "
                                  "link; give it an <inertial> with mass > 0");
@@ -121,6 +160,9 @@ void validateSpec(const ModelSpec& spec, InertiaCheck inertiaMode) {
             const std::string dw = "line " + std::to_string(d.line) + ": <bs:drive joint=\"" + j.name + "\">";
             if (!(d.motorInertia > 0))
                 throw InputError(spec.file, dw, "motor_inertia must be > 0 kg m^2 (got " + num(d.motorInertia) + ")");
+            if (!(d.motorInertia >= 1e-9))
+                throw InputError(spec.file, dw, "motor_inertia " + num(d.motorInertia) +
+                                                    " kg m^2 is below the smallest plausible value 1e-09 kg m^2");
             if (!(d.stiffness > 0))
                 throw InputError(spec.file, dw, "stiffness must be > 0 N m/rad (got " + num(d.stiffness) + ")");
             if (d.damping < 0) throw InputError(spec.file, dw, "damping must be >= 0 (got " + num(d.damping) + ")");
@@ -136,6 +178,11 @@ void validateSpec(const ModelSpec& spec, InertiaCheck inertiaMode) {
         auto positive = [&](double v, const char* what, const char* unit) {
             if (!(v > 0)) throw InputError(spec.file, where, std::string(what) + " must be > 0 " + unit + " (got " + num(v) + ")");
         };
+        auto atLeast = [&](double v, double lo, const char* what, const char* unit) {
+            if (!(v >= lo))
+                throw InputError(spec.file, where, std::string(what) + " " + num(v) + " " + unit +
+                                                       " is below the smallest plausible value " + num(lo) + " " + unit);
+        };
         positive(b.length, "length", "m");
         positive(b.section.area, "section area", "m^2");
         positive(b.section.iy, "section iy", "m^4");
@@ -143,6 +190,13 @@ void validateSpec(const ModelSpec& spec, InertiaCheck inertiaMode) {
         positive(b.section.j, "section j", "m^4");
         positive(b.material.young, "material young", "Pa");
         positive(b.material.shear, "material shear", "Pa");
+        atLeast(b.length, kMinLength, "length", "m");
+        atLeast(b.section.area, kMinArea, "section area", "m^2");
+        atLeast(b.section.iy, kMinSecondMoment, "section iy", "m^4");
+        atLeast(b.section.iz, kMinSecondMoment, "section iz", "m^4");
+        atLeast(b.section.j, kMinSecondMoment, "section j", "m^4");
+        atLeast(b.material.young, kMinModulus, "material young", "Pa");
+        atLeast(b.material.shear, kMinModulus, "material shear", "Pa");
         if (b.material.density < 0) throw InputError(spec.file, where, "material density must be >= 0 kg/m^3");
         if (b.addedMassPerLength < 0) throw InputError(spec.file, where, "added_mass per_length must be >= 0 kg/m");
         if (!(b.material.density * b.section.area + b.addedMassPerLength > 0))
