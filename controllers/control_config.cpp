@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 
@@ -22,7 +23,7 @@ FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
     else n.at("type").fail("unknown filter type '" + type + "' (lowpass or notch)");
     f.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kInf);
     if (f.frequencyHz >= nyquistHz)
-        n.at("frequency_hz").fail("must be below the Nyquist frequency " + std::to_string(nyquistHz) + " Hz");
+        n.at("frequency_hz").fail("must be below the Nyquist frequency " + formatGeneral(nyquistHz) + " Hz");
     if (f.type == FilterType::LowPass) {
         f.damping = n.getDoubleIn("damping", 0.7, 1e-3, 10.0);
         if (n.has("width_hz") || n.has("depth_db")) n.fail("width_hz/depth_db apply to notch filters only");

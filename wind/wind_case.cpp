@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "wind/wind_blocks.hpp"
@@ -127,8 +128,8 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
         // 1000 s run (its last sample held for the final interval).
         const double covered = series.t.back() + 1.0 / series.rateHz;
         if (covered < durationS - 1e-9)
-            n.fail("the wind block covers " + std::to_string(covered) + " s, shorter than the run (" +
-                   std::to_string(durationS) + " s)");
+            n.fail("the wind block covers " + formatGeneral(covered) + " s, shorter than the run (" +
+                   formatGeneral(durationS) + " s)");
         desc << "measured wind, block " << block << " of " << paths.size() << " file(s)";
         if (scale != 1.0) desc << ", scaled by " << scale;
     } else {

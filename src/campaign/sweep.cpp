@@ -28,6 +28,7 @@ namespace {
 constexpr std::size_t kMaxAxisValues = 100000;
 constexpr std::size_t kMaxCases = 1000000;
 constexpr std::size_t kMaxNameLength = 120;
+constexpr std::size_t kMaxExpandedBytes = std::size_t(256) << 20;  // all expanded case texts together
 
 // --- names and paths ---------------------------------------------------------------
 
@@ -455,7 +456,8 @@ YAML::Node loadBase(const YamlNode& n, const std::string& sweepDir) {
     if (!n.isScalar()) n.fail("expected a case file path or an inline case mapping");
     fs::path p = n.asString();
     if (p.is_relative()) p = fs::path(sweepDir) / p;
-    if (!fs::exists(p)) n.fail("base case file '" + p.string() + "' does not exist");
+    std::error_code ec;
+    if (!fs::exists(p, ec)) n.fail("base case file '" + p.string() + "' does not exist" + (ec ? " (" + ec.message() + ")" : ""));
     YamlNode root = YamlNode::loadFile(p);
     if (!root.isMap()) root.fail("a case file must be a mapping");
     YAML::Node base = YAML::Clone(root.raw());
@@ -473,7 +475,8 @@ YAML::Node loadBase(const YamlNode& n, const std::string& sweepDir) {
 std::string fileFingerprint(const std::string& path, std::map<std::string, std::string>& cache) {
     auto it = cache.find(path);
     if (it != cache.end()) return it->second;
-    std::string fp = fs::exists(path) && fs::is_regular_file(path) ? "sha256:" + sha256File(path) : "missing:" + path;
+    std::error_code ec;
+    std::string fp = fs::is_regular_file(path, ec) ? "sha256:" + sha256File(path) : "missing:" + path;
     cache[path] = fp;
     return fp;
 }
@@ -621,7 +624,7 @@ std::string expandNameTemplate(const YamlNode& tmplNode, const std::string& camp
 }
 
 void expandGroup(const Group& g, Sweep& sw, std::map<std::string, std::string>& fileCache,
-                 std::map<std::string, std::string>& originOf) {
+                 std::map<std::string, std::string>& originOf, std::size_t& expandedBytes) {
     std::size_t total = 1;
     for (const auto& d : g.dims) {
         total *= d.size();
@@ -672,6 +675,12 @@ void expandGroup(const Group& g, Sweep& sw, std::map<std::string, std::string>& 
         c.parameters = params;
         c.caseJson = canonicalJson(full);
         c.caseYaml = emitYaml(full);
+        // Cases x base size is bounded too (a large base in a million cases).
+        expandedBytes += c.caseYaml.size();
+        if (expandedBytes > kMaxExpandedBytes)
+            throw InputError(sw.file, "sweep '" + g.name + "'",
+                             "the expanded cases exceed " + std::to_string(kMaxExpandedBytes >> 20) +
+                                 " MiB of case text (at case " + std::to_string(n + 1) + "); split the campaign");
         // A type that is not text (type: [1]) is refused when the case is checked; here it is no scan.
         const nlohmann::json typeJson = c.caseJson.value("type", nlohmann::json("tracking"));
         const std::string type = typeJson.is_string() ? typeJson.get<std::string>() : "";
@@ -764,7 +773,8 @@ Sweep parseSweep(const std::string& text, const std::string& label, const std::s
         groups.push_back(parseGroup(root, sw.name, topBase));
     }
     std::map<std::string, std::string> fileCache, originOf;
-    for (const Group& g : groups) expandGroup(g, sw, fileCache, originOf);
+    std::size_t expandedBytes = 0;
+    for (const Group& g : groups) expandGroup(g, sw, fileCache, originOf, expandedBytes);
     return sw;
 }
 

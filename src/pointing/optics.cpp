@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 
@@ -219,16 +220,16 @@ Optics resolveOptics(const model::BuiltSystem& sys) {
     const double offAxis = std::acos(std::min(1.0, (~v12 * n1) / o.spacing));
     if (offAxis > 1e-6)
         throw InputError(spec.file, where,
-                         "M2's vertex is not on M1's axis (" + std::to_string(deg(offAxis)) +
+                         "M2's vertex is not on M1's axis (" + formatGeneral(deg(offAxis)) +
                              " deg off); M1's vertex frame z must point along the optical axis towards M2");
     if (~n1 * n2 > -1 + 1e-9)
         throw InputError(spec.file, where,
                          "M2's vertex frame z must point back along the optical axis towards M1 (angle " +
-                             std::to_string(deg(std::acos(std::max(-1.0, std::min(1.0, ~n1 * n2))))) + " deg)");
+                             formatGeneral(deg(std::acos(std::max(-1.0, std::min(1.0, ~n1 * n2))))) + " deg)");
     if (os.spacing > 0 && std::abs(os.spacing - o.spacing) > 1e-3)
         throw InputError(spec.file, where,
-                         "spacing=\"" + std::to_string(os.spacing) + "\" but the frames place M2 " +
-                             std::to_string(o.spacing) + " m from M1");
+                         "spacing=\"" + formatGeneral(os.spacing) + "\" but the frames place M2 " +
+                             formatGeneral(o.spacing) + " m from M1");
     // Path from M2 to the receiver through the fold origins.
     double path = 0;
     Vec3 prev = g.m2.p();
@@ -242,8 +243,8 @@ Optics resolveOptics(const model::BuiltSystem& sys) {
     if (!(p > 0) || !(path > p))
         throw InputError(spec.file, where,
                          "not a Cassegrain-type system: M2 must sit inside the prime focus (f1 - spacing = " +
-                             std::to_string(p) + " m > 0) and image it onto the receiver farther away (" +
-                             std::to_string(path) + " m)");
+                             formatGeneral(p) + " m > 0) and image it onto the receiver farther away (" +
+                             formatGeneral(path) + " m)");
     o.m2Radius = 2.0 * path * p / (path - p);
     o.m2.curvature = -1.0 / o.m2Radius;  // convex towards M1 (its +z)
     const double m = path / p;

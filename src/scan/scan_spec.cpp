@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "src/common/format.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 
@@ -49,7 +50,7 @@ double degIn(const YamlNode& n, const std::string& key, double fallbackDeg, doub
 /// Positive value strictly below hiDeg (exclusive bounds where 0 is meaningless).
 double positiveDeg(const YamlNode& n, const std::string& key, double fallbackDeg, double hiDeg) {
     const double v = n.getDoubleIn(key, fallbackDeg, 0.0, hiDeg);
-    if (!(v > 0)) n.at(key).fail("must be > 0 (got " + std::to_string(v) + ")");
+    if (!(v > 0)) n.at(key).fail("must be > 0 (got " + formatGeneral(v) + ")");
     return degToRad(v);
 }
 
@@ -141,7 +142,7 @@ FileTrajectoryData readTrajectoryFile(const std::string& path) {
         if (!d.time.empty() && !(v[0] > d.time.back()))
             throw InputError(path, where,
                              "time must increase strictly (" + cells[0] + " s after " +
-                                 std::to_string(d.time.back()) + " s)");
+                                 formatGeneral(d.time.back()) + " s)");
         if (d.frame == FileTrajectoryData::Frame::AxisAngles && !(v[2] > -90 && v[2] < 90))
             throw InputError(path, where + ", column 3", "elevation must be within (-90, 90) deg");
         d.time.push_back(v[0]);

@@ -6,6 +6,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 #include "src/common/units.hpp"
 #include "src/sim/case_keys.hpp"
 
@@ -14,12 +15,30 @@ namespace fs = std::filesystem;
 namespace boresight::sim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+// Plausible ranges of case values (docs/case-format.md).
+constexpr double kMaxDurationS = 1e7;            // s: duration_s, settling_s, excitation times
+constexpr double kMaxAzimuthDeg = 720;           // deg: pose.azimuth_deg
+constexpr double kMaxAmplitudeArcsec = 3.6e6;    // arcsec (1000 deg): command excitations
+constexpr double kMaxFrequencyHz = 1e4;          // Hz: command_sine
+constexpr double kMaxTorqueNm = 1e12;            // N m: torque_step
+constexpr double kMaxAccuracy = 0.1;             // integrator.accuracy
 
 std::string resolvePath(const std::string& p, const std::string& baseDir) {
     fs::path path(p);
     if (path.is_relative() && !baseDir.empty()) path = fs::path(baseDir) / path;
     return path.lexically_normal().string();
+}
+
+/// The file a key names must be a regular input file (src/common/input_file);
+/// the refusal names the key and the file.
+void requireInputFile(const YamlNode& key, const std::string& path, const std::string& what) {
+    std::error_code ec;
+    if (!fs::exists(fs::path(path), ec) && !ec) key.fail(what + " '" + path + "' does not exist");
+    try {
+        checkInputFile(path);
+    } catch (const InputError& e) {
+        key.fail(what + " " + quoteForMessage(path, 200) + ": " + e.reason());
+    }
 }
 
 Excitation parseExcitation(const YamlNode& n) {
@@ -28,14 +47,14 @@ Excitation parseExcitation(const YamlNode& n) {
     if (type == "command_sine") {
         n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::CommandSine;
-        e.amplitude = units::arcsecToRad(n.getDouble("amplitude_arcsec"));
-        e.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kInf);
-        e.timeS = n.getDoubleIn("start_s", 0.0, 0.0, kInf);
+        e.amplitude = units::arcsecToRad(n.getDoubleIn("amplitude_arcsec", -kMaxAmplitudeArcsec, kMaxAmplitudeArcsec));
+        e.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kMaxFrequencyHz);
+        e.timeS = n.getDoubleIn("start_s", 0.0, 0.0, kMaxDurationS);
     } else if (type == "command_step") {
         n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::CommandStep;
-        e.amplitude = units::arcsecToRad(n.getDouble("amplitude_arcsec"));
-        e.timeS = n.getDoubleIn("time_s", 0.0, kInf);
+        e.amplitude = units::arcsecToRad(n.getDoubleIn("amplitude_arcsec", -kMaxAmplitudeArcsec, kMaxAmplitudeArcsec));
+        e.timeS = n.getDoubleIn("time_s", 0.0, kMaxDurationS);
     } else if (type == "torque_step") {
         n.rejectUnknownKeys(excitationKeysOf(type));
         e.kind = Excitation::Kind::TorqueStep;
@@ -45,8 +64,8 @@ Excitation parseExcitation(const YamlNode& n) {
         const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
         if (!(norm > 0)) n.at("axis").fail("the torque direction has zero length");
         for (int i = 0; i < 3; ++i) e.axisVector[i] = a[i] / norm;
-        e.amplitude = n.getDouble("torque_nm");
-        e.timeS = n.getDoubleIn("time_s", 0.0, kInf);
+        e.amplitude = n.getDoubleIn("torque_nm", -kMaxTorqueNm, kMaxTorqueNm);
+        e.timeS = n.getDoubleIn("time_s", 0.0, kMaxDurationS);
         return e;
     } else {
         n.at("type").fail("unknown excitation type '" + type + "' (command_sine, command_step, torque_step)");
@@ -73,15 +92,17 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
     c.file = root.file();
     c.name = root.getString("name", fs::path(c.file).stem().string());
     c.modelPath = resolvePath(root.getString("model"), baseDir);
-    if (!fs::exists(c.modelPath)) root.at("model").fail("model file '" + c.modelPath + "' does not exist");
+    requireInputFile(root.at("model"), c.modelPath, "model file");
     if (auto ctl = root.find("control")) {
         c.controlPath = resolvePath(ctl->asString(), baseDir);
-        if (!fs::exists(c.controlPath)) ctl->fail("controller file '" + c.controlPath + "' does not exist");
+        requireInputFile(*ctl, c.controlPath, "controller file");
     } else {
         fs::path dir = fs::path(c.modelPath).parent_path();
         c.controlPath = (dir / "control.yaml").string();
-        if (!fs::exists(c.controlPath))
+        std::error_code ec;
+        if (!fs::exists(c.controlPath, ec))
             root.fail("no 'control' key and no control.yaml next to the model (" + c.controlPath + ")");
+        requireInputFile(root, c.controlPath, "controller file");
     }
     if (auto ov = root.find("overrides")) {
         if (!ov->isSequence()) ov->fail("expected a list of ELEMENT[NAME]/...@ATTRIBUTE=VALUE strings");
@@ -95,12 +116,12 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
 
     const YamlNode pose = root.at("pose");
     pose.rejectUnknownKeys(caseSectionKeys("pose"));
-    c.azimuth = units::degToRad(pose.getDouble("azimuth_deg", 0.0));
+    c.azimuth = units::degToRad(pose.getDoubleIn("azimuth_deg", 0.0, -kMaxAzimuthDeg, kMaxAzimuthDeg));
     c.elevation = units::degToRad(pose.getDoubleIn("elevation_deg", -90.0, 90.0));
     const bool scanType = c.type == CaseType::Scan || c.type == CaseType::Both;
     // Scan cases may leave the duration to the scan (0 here, resolved by the run).
-    c.durationS = scanType && !root.has("duration_s") ? 0.0 : root.getDoubleIn("duration_s", 1e-3, 1e7);
-    c.settlingS = root.getDoubleIn("settling_s", 0.0, 0.0, kInf);
+    c.durationS = scanType && !root.has("duration_s") ? 0.0 : root.getDoubleIn("duration_s", 1e-3, kMaxDurationS);
+    c.settlingS = root.getDoubleIn("settling_s", 0.0, 0.0, kMaxDurationS);
     if (c.durationS > 0 && c.settlingS >= c.durationS)
         root.at("settling_s").fail("the settling window must be shorter than duration_s, or no time is left for the "
                                    "statistics");
@@ -117,7 +138,8 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
         if (std::find(methods.begin(), methods.end(), c.integrator.method) == methods.end())
             in->at("method").fail("unknown integrator '" + c.integrator.method +
                                   "' (rk3, rk-merson, rk-feldberg, semi-explicit-euler2, verlet, cpodes)");
-        c.integrator.accuracy = in->getDoubleIn("accuracy", c.integrator.accuracy, 1e-14, 1.0);
+        // Simbody asserts 0 < accuracy < 1 (Integrator.cpp); above 0.1 no error control is left.
+        c.integrator.accuracy = in->getDoubleIn("accuracy", c.integrator.accuracy, 1e-14, kMaxAccuracy);
         c.integrator.maxStepS = in->getDoubleIn("max_step_s", 0.0, 0.0, 10.0);
     }
     {

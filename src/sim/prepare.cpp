@@ -13,6 +13,9 @@ namespace fs = std::filesystem;
 namespace boresight::sim {
 namespace {
 
+/// Most samples one run records (docs/case-format.md, docs/reliability.md).
+constexpr double kMaxRecordedSamples = 2e7;
+
 std::string num(double v) {
     char b[48];
     std::snprintf(b, sizeof b, "%.6g", v);
@@ -187,6 +190,14 @@ void compile(PreparedCase& p, const CaseSpec& c, control::ControlConfig control,
         throw InputError(c.file, "output.rate_hz",
                          num(outRate) + " Hz does not divide the control sample rate " + num(fs) + " Hz");
     p.outputEvery = std::lround(ratio);
+    // The recording is held in memory until the run ends: bound it before any
+    // buffer is sized (a duration of 1e12 s must be refused, not bad_alloc).
+    const double recorded = cs.durationS * outRate;
+    if (!(recorded <= kMaxRecordedSamples))
+        throw InputError(durFile, durKey,
+                         num(cs.durationS) + " s recorded at " + num(outRate) + " Hz is " + num(recorded) +
+                             " samples, more than the limit of " + num(kMaxRecordedSamples) +
+                             "; shorten the run or lower output.rate_hz");
     if (cs.durationS - cs.settlingS < 2 * T - 1e-12)
         throw InputError(c.file, "settling_s",
                          "the statistics window (duration_s - settling_s = " + num(cs.durationS - cs.settlingS) +
