@@ -19,6 +19,7 @@
 #include "src/campaign/worker.hpp"
 #include "src/cli/common_options.hpp"
 #include "src/cli/registry.hpp"
+#include "src/cli/output_checks.hpp"
 #include "src/common/error.hpp"
 
 namespace fs = std::filesystem;
@@ -184,6 +185,7 @@ void runCommand(const CampaignArgs& a) {
             return;
         }
         if (a.out.empty()) throw InputError("", "--out", "a campaign run needs an output folder (--out DIR)");
+        checkOutputLocation(a.out, "--out", OutputKind::Folder);  // before any case runs
         stopped = true;  // from here on runCampaign owns the relays
         exitCode() = runCampaign(sw, o);
     } catch (...) {

@@ -7,6 +7,7 @@
 
 #include "src/cli/common_options.hpp"
 #include "src/cli/registry.hpp"
+#include "src/cli/output_checks.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/mechanics.hpp"
@@ -40,6 +41,7 @@ struct ModelArgs {
 
 void runModel(const ModelArgs& a) {
     viz::outputFormatFor(a.out, "--out");
+    checkOutputLocation(a.out, "--out", OutputKind::File);  // before any rendering
     if (viz::outputFormatFor(a.out, "--out") != viz::OutputFormat::Png)
         throw InputError("", "--out", "render-model writes a still image: use a .png file name, not '" + a.out + "'");
     viz::SequenceOptions opt = a.render.toSequenceOptions();
@@ -101,6 +103,7 @@ struct ModeArgs {
 
 void runMode(const ModeArgs& a) {
     const viz::OutputFormat format = viz::outputFormatFor(a.out, "--out");
+    checkOutputLocation(a.out, "--out", OutputKind::File);  // before any rendering
     viz::SequenceOptions opt = a.render.toSequenceOptions();
     if (a.mode < 1) throw InputError("", "--mode", "modes are numbered from 1 (as `boresight modes` lists them)");
     model::ModelSpec spec = a.model.load();
@@ -193,6 +196,7 @@ struct RunRenderArgs {
 
 void runRender(const RunRenderArgs& a) {
     viz::outputFormatFor(a.out, "--out");
+    checkOutputLocation(a.out, "--out", OutputKind::File);  // before any rendering
     viz::RunRenderOptions o;
     o.sequence = a.render.toSequenceOptions();
     o.sequence.exaggeration = a.exaggerate;

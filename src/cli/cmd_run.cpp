@@ -7,6 +7,7 @@
 #include "src/cli/progress.hpp"
 #include "src/cli/registry.hpp"
 #include "src/cli/common_options.hpp"
+#include "src/cli/output_checks.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
@@ -30,6 +31,8 @@ void run(const RunArgs& a) {
     if (a.durationGiven) po.durationS = a.duration;
     const std::string out = a.out.empty() ? (fs::path("runs") / c.name).string() : a.out;
     sim::checkRunDirectory(out, a.out.empty() ? "run directory" : "--out");
+    if (a.durationGiven) checkDurationOption(a.duration);
+    prepareRunOutput(out, a.out.empty() ? "run directory" : "--out");  // writable, room, leftovers of killed runs
     Progress progress(c.name, a.quiet);
     const sim::CaseRun r = sim::runCase(c, [&](double t, double total, double wall) {
         char detail[128];

@@ -12,6 +12,7 @@
 
 #include "src/cli/registry.hpp"
 #include "src/cli/study_options.hpp"
+#include "src/cli/output_checks.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
@@ -154,7 +155,7 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         resolveStudyArgs(w->study);
         w->scan.elevationsDeg = campaign::parseNumberList(w->study.elevations, "--elevations");
         if (sweep->count("--duration")) {
-            if (!(w->duration > 0)) throw InputError("", "--duration", "must be a positive number of seconds");
+            checkDurationOption(w->duration);
             w->scan.durationS = w->duration;
         }
         finishStudy(campaign::runScanSweep(w->study.options, w->scan), w->study.options.outDir);

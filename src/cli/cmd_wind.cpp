@@ -7,6 +7,7 @@
 #include "src/cli/common_options.hpp"
 #include "src/cli/registry.hpp"
 #include "src/cli/study_options.hpp"
+#include "src/cli/output_checks.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "wind/wind_blocks.hpp"
@@ -90,6 +91,7 @@ struct SynthArgs {
 void runSynth(const SynthArgs& a) {
     wind::SynthOptions o;
     o.speedMs = a.speed;
+    checkDurationOption(a.duration);
     o.durationS = a.duration;
     o.rateHz = a.rate;
     o.kind = wind::parseSpectrumKind(a.spectrum);
@@ -226,6 +228,7 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         w->wind.anglesDeg = campaign::parseNumberList(w->angles, "--angles");
         if (sweep->count("--budget")) w->wind.budget = campaign::parseBudget(w->budget);
         if (sweep->count("--budget-elevation")) w->wind.budgetElevationDeg = w->budgetElevation;
+        if (sweep->count("--duration")) checkDurationOption(w->wind.durationS);
         finishStudy(campaign::runWindSweep(w->study.options, w->wind), w->study.options.outDir);
     });
 });

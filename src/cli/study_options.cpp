@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "src/cli/registry.hpp"
+#include "src/cli/output_checks.hpp"
 
 namespace boresight::cli {
 
@@ -30,7 +31,10 @@ void addStudyOptions(CLI::App& cmd, StudyArgs& a, const std::string& defaultElev
     cmd.add_flag("--no-plots", a.noPlots, "Tables only, no plots (gnuplot not needed)");
 }
 
-void resolveStudyArgs(StudyArgs& a) { a.options.plots = !a.noPlots; }
+void resolveStudyArgs(StudyArgs& a) {
+    a.options.plots = !a.noPlots;
+    checkOutputLocation(a.options.outDir, "--out", OutputKind::Folder);  // before any case runs
+}
 
 void finishStudy(const campaign::StudyResult& r, const std::string& outDir) {
     namespace fs = std::filesystem;

@@ -10,12 +10,16 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 #include "src/common/units.hpp"
 #include "src/common/yaml_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace boresight::sim {
+
+/// A run's own timeseries.h5 may exceed the input limit (2e7 samples of dozens of signals).
+constexpr std::uint64_t kMaxRunFileBytes = std::uint64_t(1) << 40;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -158,6 +162,7 @@ std::vector<ChannelInfo> readChannelList(const std::string& h5path) {
     std::string where = "";
     try {
         H5::Exception::dontPrint();
+        checkInputFile(h5path, kMaxRunFileBytes);  // a regular file (a FIFO would block HDF5)
         H5::H5File file(h5path, H5F_ACC_RDONLY);
         where = "/timeseries";
         if (!file.nameExists("/timeseries"))
@@ -186,6 +191,7 @@ std::vector<double> readChannel(const std::string& h5path, const std::string& na
     const std::string where = "/timeseries/" + name;
     try {
         H5::Exception::dontPrint();
+        checkInputFile(h5path, kMaxRunFileBytes);  // a regular file (a FIFO would block HDF5)
         H5::H5File file(h5path, H5F_ACC_RDONLY);
         if (!file.nameExists("/timeseries") || !file.nameExists(where))
             throw InputError(h5path, where, "missing: the run did not record this channel");
@@ -207,6 +213,7 @@ RecordedFrames readRecordedFrames(const std::string& h5path) {
     std::string where = "";
     try {
         H5::Exception::dontPrint();
+        checkInputFile(h5path, kMaxRunFileBytes);  // a regular file (a FIFO would block HDF5)
         H5::H5File file(h5path, H5F_ACC_RDONLY);
         if (!file.nameExists("/frames"))
             throw InputError(h5path, "/frames", "missing: not a boresight run time-series file, or one written "

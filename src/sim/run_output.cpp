@@ -1,7 +1,10 @@
 #include "src/sim/run_output.hpp"
 
 #include <H5Cpp.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <chrono>
@@ -140,8 +143,47 @@ void checkRunDirectory(const std::string& dirIn, const std::string& option) {
                          "a run replaces its directory, so choose another --out or empty this folder yourself");
 }
 
+int removeStaleRunFolders(const std::string& dirIn) {
+    const fs::path dir = fs::path(dirIn).lexically_normal();
+    const std::string name = dir.filename().string();
+    if (name.empty() || name == "." || name == "..") return 0;
+    const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) return 0;
+    struct Stale {
+        fs::path path;
+        bool old;
+    };
+    std::vector<Stale> stale;
+    for (const auto& e : fs::directory_iterator(parent, ec)) {
+        const std::string n = e.path().filename().string();
+        for (const char* kind : {".partial.", ".old."}) {
+            const std::string prefix = "." + name + kind;
+            if (n.size() <= prefix.size() || n.compare(0, prefix.size(), prefix) != 0) continue;
+            const std::string pidText = n.substr(prefix.size());
+            if (pidText.size() > 9 || !std::all_of(pidText.begin(), pidText.end(), ::isdigit)) continue;
+            const pid_t pid = static_cast<pid_t>(std::stol(pidText));
+            // Ours to remove only if the process that made it is gone.
+            if (pid <= 0 || pid == ::getpid() || !(::kill(pid, 0) != 0 && errno == ESRCH)) continue;
+            std::error_code dec;
+            if (!fs::is_directory(e.symlink_status(dec)) || dec) continue;
+            stale.push_back({e.path(), std::string(kind) == ".old."});
+        }
+    }
+    std::sort(stale.begin(), stale.end(), [](const Stale& a, const Stale& b) { return a.path < b.path; });
+    int n = 0;
+    for (const Stale& s : stale) {
+        std::error_code rec;
+        if (s.old && !fs::exists(dir, rec) && fs::exists(s.path / "summary.json", rec)) fs::rename(s.path, dir, rec);
+        else fs::remove_all(s.path, rec);
+        if (!rec) ++n;
+    }
+    return n;
+}
+
 std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const RunResult& r, const Provenance& p) {
     checkRunDirectory(dirIn);
+    removeStaleRunFolders(dirIn);
     const fs::path dir = fs::path(dirIn).lexically_normal();
     const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
     fs::create_directories(parent);

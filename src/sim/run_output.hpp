@@ -29,6 +29,16 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
 /// other files. Call before running, so that no run is wasted.
 void checkRunDirectory(const std::string& dir, const std::string& option = "--out");
 
+/// Remove what killed runs left beside `dir`: hidden folders
+/// `.NAME.partial.PID` (a run directory being written) and `.NAME.old.PID`
+/// (the previous run being swapped out), NAME being dir's name, whose PID is
+/// no longer alive. A stale `.old` folder is the previous run itself when the
+/// kill came between the two renames and `dir` is missing: it is renamed back
+/// to `dir` then. Folders of live processes are left alone. Returns the number
+/// of folders removed or restored. Called by writeRunDirectory and, before a
+/// run starts, by the commands that write one.
+int removeStaleRunFolders(const std::string& dir);
+
 /// Write the whole run directory (checkRunDirectory first). An existing run
 /// directory is replaced only once the new one is complete; files in it that
 /// a run does not write (an animation rendered into it, notes) are moved into
