@@ -1,0 +1,4 @@
+<robot name="hostile" xmlns:bs="https://boresight.dev/urdf">
+<link name="base"/>
+<bs:beam name="b" parent="base" segments="2"><length value="1e308"/><section area="0.01" iy="1e-4" iz="1e-4" j="2e-4"/><material young="2e11" shear="8e10" density="7850"/></bs:beam>
+</robot>

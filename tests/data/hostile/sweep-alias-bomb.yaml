@@ -1,0 +1,21 @@
+campaign: bomb
+base:
+  model: ../../../models/mini/mini.urdf
+  type: tracking
+  pose: {azimuth_deg: 0, elevation_deg: 45}
+  duration_s: 1
+  wind:
+    source: synthetic
+    speed_ms: 5
+    lol:
+      a0: &a0 [x, x, x, x, x, x, x, x, x, x]
+      a1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]
+      a2: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]
+      a3: &a3 [*a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2]
+      a4: &a4 [*a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3]
+      a5: &a5 [*a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4]
+      a6: &a6 [*a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5]
+      a7: &a7 [*a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6]
+      a8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]
+axes:
+  pose.elevation_deg: [30, 40]

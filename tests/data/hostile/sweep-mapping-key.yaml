@@ -1,0 +1,8 @@
+campaign: mapping-key
+base:
+  model: ../../../models/mini/mini.urdf
+  pose: {azimuth_deg: 0, elevation_deg: 45}
+  duration_s: 1
+axes:
+  ? {a: 1}
+  : [1, 2]
