@@ -15,6 +15,10 @@ endif()
 
 option(BORESIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BORESIGHT_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Sanitizers (docs/reliability.md): ASan + UBSan for everything built here.
+option(BORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets in fuzz/ (clang; implies BORESIGHT_SANITIZE).
+option(BORESIGHT_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 
 # --- Dependencies (all from Debian 12 packages; see scripts/install-deps.sh) ---
 find_package(Simbody REQUIRED)           # not pkg-config: it forces -std=c++11
@@ -63,6 +67,20 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-declarat
 # Eigen's own range checks are for development builds; assertions elsewhere stay.
 add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 
+if(BORESIGHT_SANITIZE OR BORESIGHT_FUZZ)
+  # Every finding aborts (no recovery), so that a test or a fuzz run fails on it.
+  set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(BORESIGHT_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "BORESIGHT_FUZZ needs clang (CC=clang CXX=clang++; Debian: clang libclang-rt-14-dev)")
+    endif()
+    # -O1: the usual level for fuzzing, and a much faster build of the template-heavy sources.
+    list(APPEND _sanitize -fsanitize=fuzzer-no-link -O1)
+  endif()
+  add_compile_options(${_sanitize})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(boresight STATIC)
 target_include_directories(boresight PUBLIC
   ${CMAKE_SOURCE_DIR}
@@ -108,4 +126,8 @@ endif()
 
 if(BORESIGHT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(BORESIGHT_FUZZ)
+  add_subdirectory(fuzz)
 endif()

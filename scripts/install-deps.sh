@@ -19,6 +19,8 @@ packages=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(octave octave-control)
+  # Sanitizer build and fuzz targets (docs/reliability.md): clang with libFuzzer and the ASan/UBSan runtimes.
+  packages+=(clang libclang-rt-14-dev)
 fi
 
 missing=()

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Build the libFuzzer targets (clang, ASan + UBSan; fuzz/README.md) and run
+# each for a bounded time from a seed corpus made of the shipped files.
+# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]
+#   default 60 s each; targets: model override case sweep wind (default all)
+# A finding (crash, sanitizer report, timeout, memory beyond 2 GiB, an
+# exception other than InputError) fails the script; the reproducer is kept
+# in build-fuzz/findings/<target>/ and printed. Exit 0 if nothing was found.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[[ ${#targets[@]} -eq 0 ]] && targets=(model override case sweep wind)
+
+build=build-fuzz
+if [[ ! -f $build/CMakeCache.txt ]]; then
+  CC=clang CXX=clang++ cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DBORESIGHT_FUZZ=ON \
+    -DBORESIGHT_BUILD_TESTS=OFF -DBORESIGHT_BUILD_BENCH=OFF \
+    $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache) >/dev/null
+fi
+cmake --build $build -j "${FUZZ_JOBS:-2}" --target $(printf 'fuzz_%s ' "${targets[@]}")
+
+# Seed corpora from the shipped files (rebuilt each time; what a run adds
+# stays in $build/corpus/<target>/ for the next one).
+seed() {
+  local t=$1
+  mkdir -p "$build/corpus/$t"
+  case $t in
+    model)
+      cp models/*/*.urdf tests/data/hostile/*.urdf "$build/corpus/$t/" 2>/dev/null || true
+      for f in tests/data/hostile/*.urdf.gz; do zcat "$f" | head -c 4096 > "$build/corpus/$t/$(basename "$f" .gz)"; done ;;
+    override)
+      local i=0
+      for o in 'link[bus]/inertial/mass@value=4000' 'bs:drive[az]@stiffness=3e8' 'joint[el]/limit@upper=1.5' \
+               'bs:compliance[bus_mount]@stiffness=5e8 3e8 3e8 2e9 1e9 1e9' 'link[*]/inertial/origin@xyz=0 0 1' \
+               'bs:optics/m1@focal_length=2.5' 'joint[az]/origin@rpy=0 0 0.1' 'bs:beam[*]/section@iz=5e-4'; do
+        printf '%s\n' "$o" > "$build/corpus/$t/seed$i"; i=$((i + 1))
+      done ;;
+    case) cp cases/track-*.yaml cases/scan-*.yaml cases/wind-*.yaml tests/data/hostile/case-*.yaml "$build/corpus/$t/" ;;
+    sweep) cp cases/campaign-*.yaml tests/data/hostile/sweep-*.yaml "$build/corpus/$t/" ;;
+    wind)
+      for f in data/wind/*.dat; do head -n 60 "$f" > "$build/corpus/$t/$(basename "$f")"; done
+      printf 'time,u,v,w\n0,1,2,0.1\n0.05,1.1,2,0.1\n0.1,1.2,2.1,0\n0.15,1,2,0.1\n' > "$build/corpus/$t/plain.csv" ;;
+  esac
+}
+
+status=0
+for t in "${targets[@]}"; do
+  seed "$t"
+  mkdir -p "$build/findings/$t"
+  log="$build/findings/$t/fuzz.log"
+  echo "fuzz_$t: ${seconds} s"
+  if ! (cd "$build/findings/$t" && TMPDIR=/tmp "../../fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 \
+          -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "../../corpus/$t" >"fuzz.log" 2>&1); then
+    status=1
+    echo "fuzz_$t: FINDING; reproducer(s) in $build/findings/$t:"
+    ls "$build/findings/$t" | grep -E '^(crash|leak|timeout|oom)-' || true
+    grep -E 'ERROR|runtime error|uncaught|SUMMARY' "$log" | head -20 || true
+  fi
+  grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec|^stat::peak_rss_mb' "$log" | sed "s/^/fuzz_$t: /" || true
+done
+exit $status
