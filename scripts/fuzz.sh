@@ -29,7 +29,7 @@ seed() {
   case $t in
     model)
       cp models/*/*.urdf tests/data/hostile/*.urdf "$build/corpus/$t/" 2>/dev/null || true
-      for f in tests/data/hostile/*.urdf.gz; do zcat "$f" | head -c 4096 > "$build/corpus/$t/$(basename "$f" .gz)"; done ;;
+      for f in tests/data/hostile/*.urdf.gz; do { zcat "$f" || true; } | head -c 4096 > "$build/corpus/$t/$(basename "$f" .gz)"; done ;;
     override)
       local i=0
       for o in 'link[bus]/inertial/mass@value=4000' 'bs:drive[az]@stiffness=3e8' 'joint[el]/limit@upper=1.5' \
@@ -40,7 +40,7 @@ seed() {
     case) cp cases/track-*.yaml cases/scan-*.yaml cases/wind-*.yaml tests/data/hostile/case-*.yaml "$build/corpus/$t/" ;;
     sweep) cp cases/campaign-*.yaml tests/data/hostile/sweep-*.yaml "$build/corpus/$t/" ;;
     wind)
-      for f in data/wind/*.dat; do head -n 60 "$f" > "$build/corpus/$t/$(basename "$f")"; done
+      for f in data/wind/*.dat; do head -n 60 "$f" > "$build/corpus/$t/$(basename "$f")" || true; done
       printf 'time,u,v,w\n0,1,2,0.1\n0.05,1.1,2,0.1\n0.1,1.2,2.1,0\n0.15,1,2,0.1\n' > "$build/corpus/$t/plain.csv" ;;
   esac
 }
