@@ -13,6 +13,12 @@ namespace boresight::control {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Plausible ranges of controller values (docs/control.md, docs/reliability.md).
+constexpr double kMaxFrequencyHz = 1e6;    // filter frequencies and widths
+constexpr double kMaxPositionKp = 1e6;     // 1/s
+constexpr double kMaxPositionKi = 1e9;     // 1/s^2
+constexpr double kMaxRateDegS = 1e5;       // deg/s
+constexpr double kMaxVelocityGain = 1e15;  // kp N m s/rad, ki 1/s
 
 FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
     n.rejectUnknownKeys({"type", "frequency_hz", "damping", "width_hz", "depth_db"});
@@ -21,14 +27,14 @@ FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
     if (type == "lowpass") f.type = FilterType::LowPass;
     else if (type == "notch") f.type = FilterType::Notch;
     else n.at("type").fail("unknown filter type '" + type + "' (lowpass or notch)");
-    f.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kInf);
+    f.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kMaxFrequencyHz);
     if (f.frequencyHz >= nyquistHz)
         n.at("frequency_hz").fail("must be below the Nyquist frequency " + formatGeneral(nyquistHz) + " Hz");
     if (f.type == FilterType::LowPass) {
         f.damping = n.getDoubleIn("damping", 0.7, 1e-3, 10.0);
         if (n.has("width_hz") || n.has("depth_db")) n.fail("width_hz/depth_db apply to notch filters only");
     } else {
-        f.widthHz = n.getDoubleIn("width_hz", 1e-6, kInf);
+        f.widthHz = n.getDoubleIn("width_hz", 1e-6, kMaxFrequencyHz);
         f.depthDb = n.getDoubleIn("depth_db", 1e-3, 200.0);
         if (n.has("damping")) n.at("damping").fail("a notch is given by width_hz and depth_db");
     }
@@ -41,13 +47,13 @@ AxisConfig parseAxis(const YamlNode& n, const std::string& name, double nyquistH
     a.axis = name;
     const YamlNode pos = n.at("position");
     pos.rejectUnknownKeys({"kp", "ki", "rate_limit_deg_s"});
-    a.positionKp = pos.getDoubleIn("kp", 0.0, kInf);
-    a.positionKi = pos.getDoubleIn("ki", 0.0, 0.0, kInf);
-    a.rateLimit = units::degToRad(pos.getDoubleIn("rate_limit_deg_s", 0.0, 0.0, kInf));
+    a.positionKp = pos.getDoubleIn("kp", 0.0, kMaxPositionKp);
+    a.positionKi = pos.getDoubleIn("ki", 0.0, 0.0, kMaxPositionKi);
+    a.rateLimit = units::degToRad(pos.getDoubleIn("rate_limit_deg_s", 0.0, 0.0, kMaxRateDegS));
     const YamlNode vel = n.at("velocity");
     vel.rejectUnknownKeys({"kp", "ki"});
-    a.velocityKp = vel.getDoubleIn("kp", 0.0, kInf);
-    a.velocityKi = vel.getDoubleIn("ki", 0.0, 0.0, kInf);
+    a.velocityKp = vel.getDoubleIn("kp", 0.0, kMaxVelocityGain);
+    a.velocityKi = vel.getDoubleIn("ki", 0.0, 0.0, kMaxVelocityGain);
     if (auto f = n.find("filters")) {
         if (!f->isSequence()) f->fail("expected a list of filters");
         for (std::size_t i = 0; i < f->size(); ++i) a.filters.push_back(parseFilter((*f)[i], nyquistHz));

@@ -19,7 +19,8 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
     -DBORESIGHT_BUILD_TESTS=OFF -DBORESIGHT_BUILD_BENCH=OFF \
     $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache) >/dev/null
 fi
-cmake --build $build -j "${FUZZ_JOBS:-2}" --target $(printf 'fuzz_%s ' "${targets[@]}")
+# FUZZ_NO_BUILD=1: use the targets as built (another build is running in $build).
+[[ -n ${FUZZ_NO_BUILD:-} ]] || cmake --build $build -j "${FUZZ_JOBS:-2}" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
 # Seed corpora from the shipped files (rebuilt each time; what a run adds
 # stays in $build/corpus/<target>/ for the next one).
