@@ -56,7 +56,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }
 
 TEST(ControlConfig, InvalidValuesNameFileAndKey) {
-    expectError(replace(kValid, "kp: 9.0e9", "kp: -9.0e9"), "axes.az.velocity.kp", "must be >= 0");
+    expectError(replace(kValid, "kp: 9.0e9", "kp: -9.0e9"), "axes.az.velocity.kp", "must be in [0, 1e+15] (got -9e+09)");
     expectError(replace(kValid, "delay_s: 0.001}\n  el", "delay_s: -0.001}\n  el"), "axes.az.drive.delay_s",
                 "must be in [0, 10]");
     expectError(replace(kValid, "  el:\n", "  xy:\n"), "axes", "unknown key 'xy'");
