@@ -166,6 +166,20 @@ write("model-is-a-folder.urdf/README", "A folder named like a model file: refuse
 entry("model-is-a-folder.urdf", ["modes", "{dir}/model-is-a-folder.urdf"], 2,
       ["model-is-a-folder.urdf", "is a folder, not a file"], "a directory reported as 'the file is empty'")
 
+# --- found by the fuzz targets (docs/reliability.md) --------------------------------------
+# Reproducers the fuzzers found are committed verbatim beside this script's output.
+if os.path.exists(os.path.join(HERE, "fuzz-sweep-nul-in-quoted-scalar.yaml")):
+    entry("fuzz-sweep-nul-in-quoted-scalar.yaml",
+          ["campaign", "{dir}/fuzz-sweep-nul-in-quoted-scalar.yaml", "--dry-run"], 2,
+          ["fuzz-sweep-nul-in-quoted-scalar.yaml", "line 4", "control character 0x00"],
+          "fuzz_sweep: a NUL in a quoted scalar became invalid UTF-8 in yaml-cpp; nlohmann::json threw, exit 1")
+write("sweep-control-escape.yaml",
+      "campaign: control\ndescription: \"\\x01\"\nbase:\n  model: %s\n  pose: {azimuth_deg: 0, elevation_deg: 45}\n"
+      "  duration_s: 1\naxes:\n  pose.elevation_deg: [30, 40]\n" % MINI)
+entry("sweep-control-escape.yaml", ["campaign", "{dir}/sweep-control-escape.yaml", "--dry-run"], 2,
+      ["sweep-control-escape.yaml", "line 2", "decodes to invalid text (control character 0x01"],
+      "an escape that decodes to a control character (the text check after the NUL finding)")
+
 # --- the manifest -----------------------------------------------------------------------------
 def q(s):
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'

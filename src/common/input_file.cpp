@@ -63,6 +63,15 @@ void checkUtf8(const std::string& text, const std::string& label) {
         const unsigned char c = p[i];
         if (c < 0x80) {
             if (c == '\n') ++line;
+            // YAML and XML both exclude the C0 controls but tab, LF and CR
+            // (yaml-cpp turned a NUL in a quoted scalar into invalid UTF-8).
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02X", c);
+                throw InputError(label, "line " + std::to_string(line),
+                                 std::string("control character ") + hex + " at offset " + std::to_string(i) +
+                                     "; text inputs may hold tab, line feed and carriage return only");
+            }
             ++i;
             continue;
         }

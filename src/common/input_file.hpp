@@ -29,8 +29,9 @@ std::string readInputFile(const std::filesystem::path& path, std::uint64_t maxBy
                           const std::string& what = "");
 
 /// Throws InputError (file `label`, "line N") unless `text` is valid UTF-8
-/// (no overlong forms, surrogates or code points above U+10FFFF): every text
-/// input becomes JSON, SQLite and HDF5 strings, which need it.
+/// (no overlong forms, surrogates or code points above U+10FFFF) without
+/// control characters other than tab, LF and CR (as YAML and XML require):
+/// every text input becomes JSON, SQLite and HDF5 strings, which need it.
 void checkUtf8(const std::string& text, const std::string& label);
 
 /// `text` for a message: at most `maxChars` bytes (then "..." and the total

@@ -40,6 +40,13 @@ void checkExpandedSize(const YAML::Node& root, const std::string& label) {
                                  " nodes (aliases counted as copies); a YAML alias bomb?");
         switch (n.Type()) {
             case YAML::NodeType::Scalar:
+                // Escapes can make invalid text of valid input ("\uD800", a lone surrogate).
+                try {
+                    checkUtf8(n.Scalar(), label);
+                } catch (const InputError& e) {
+                    throw InputError(label, "line " + std::to_string(n.Mark().line + 1),
+                                     "a text value decodes to invalid text (" + e.reason() + ")");
+                }
                 bytes += n.Scalar().size();
                 if (bytes > kMaxYamlScalarBytes)
                     throw InputError(label, "line " + std::to_string(n.Mark().line + 1),

@@ -143,3 +143,13 @@
   exit: 2
   output: ["model-is-a-folder.urdf", "is a folder, not a file"]
   before: "a directory reported as 'the file is empty'"
+- name: "fuzz-sweep-nul-in-quoted-scalar.yaml"
+  args: ["campaign", "{dir}/fuzz-sweep-nul-in-quoted-scalar.yaml", "--dry-run"]
+  exit: 2
+  output: ["fuzz-sweep-nul-in-quoted-scalar.yaml", "line 4", "control character 0x00"]
+  before: "fuzz_sweep: a NUL in a quoted scalar became invalid UTF-8 in yaml-cpp; nlohmann::json threw, exit 1"
+- name: "sweep-control-escape.yaml"
+  args: ["campaign", "{dir}/sweep-control-escape.yaml", "--dry-run"]
+  exit: 2
+  output: ["sweep-control-escape.yaml", "line 2", "decodes to invalid text (control character 0x01"]
+  before: "an escape that decodes to a control character (the text check after the NUL finding)"
