@@ -22,6 +22,8 @@ if [[ "${1:-}" == "--test" ]]; then
   packages+=(octave octave-control)
   # Python module tests (pandas: campaign results as a DataFrame; optional for the module itself)
   packages+=(python3-pytest python3-pandas)
+  # Sanitizer build and fuzz targets (docs/reliability.md): clang with libFuzzer and the ASan/UBSan runtimes.
+  packages+=(clang libclang-rt-14-dev)
 fi
 
 missing=()

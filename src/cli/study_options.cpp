@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "src/cli/registry.hpp"
+#include "src/cli/output_checks.hpp"
 
 namespace boresight::cli {
 
@@ -33,7 +34,10 @@ void addStudyOptions(CLI::App& cmd, StudyArgs& a, const std::string& defaultElev
                    "100-1000x faster; tracking cases only; docs/modal.md)");
 }
 
-void resolveStudyArgs(StudyArgs& a) { a.options.plots = !a.noPlots; }
+void resolveStudyArgs(StudyArgs& a) {
+    a.options.plots = !a.noPlots;
+    checkOutputLocation(a.options.outDir, "--out", OutputKind::Folder);  // before any case runs
+}
 
 void finishStudy(const campaign::StudyResult& r, const std::string& outDir) {
     namespace fs = std::filesystem;
