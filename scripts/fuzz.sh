@@ -14,6 +14,7 @@ targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(model override case sweep wind)
 
 build=build-fuzz
+command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found: scripts/install-deps.sh --fuzz" >&2; exit 2; }
 if [[ ! -f $build/CMakeCache.txt ]]; then
   CC=clang CXX=clang++ cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DBORESIGHT_FUZZ=ON \
     -DBORESIGHT_BUILD_TESTS=OFF -DBORESIGHT_BUILD_BENCH=OFF \

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install boresight's build and run dependencies from Debian 12 packages.
 # Idempotent: installs only what is missing; run as root (or with sudo).
-# Usage: scripts/install-deps.sh [--test]   (--test adds the test-only tools)
+# Usage: scripts/install-deps.sh [--test] [--fuzz]
+#   --test adds the test-only tools; --fuzz adds clang with libFuzzer and the
+#   sanitizer runtimes (scripts/fuzz.sh, docs/reliability.md; not needed by the tests)
 set -euo pipefail
 
 packages=(
@@ -18,13 +20,18 @@ packages=(
   ffmpeg gnuplot-nox libfreetype-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
 )
-if [[ "${1:-}" == "--test" ]]; then
-  packages+=(octave octave-control)
-  # Python module tests (pandas: campaign results as a DataFrame; optional for the module itself)
-  packages+=(python3-pytest python3-pandas)
-  # Sanitizer build and fuzz targets (docs/reliability.md): clang with libFuzzer and the ASan/UBSan runtimes.
-  packages+=(clang libclang-rt-14-dev)
-fi
+for arg in "$@"; do
+  case "$arg" in
+    --test)
+      packages+=(octave octave-control)
+      # Python module tests (pandas: campaign results as a DataFrame; optional for the module itself)
+      packages+=(python3-pytest python3-pandas) ;;
+    --fuzz)
+      # Fuzz targets and the sanitizer build (docs/reliability.md).
+      packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps: unknown option '$arg' (--test, --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
