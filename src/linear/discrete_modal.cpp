@@ -20,6 +20,15 @@ int findName(const std::vector<std::string>& names, const std::string& name, con
 int DiscreteModalModel::input(const std::string& name) const { return findName(inputs, name, "input"); }
 int DiscreteModalModel::output(const std::string& name) const { return findName(outputs, name, "output"); }
 
+Eigen::Matrix3d calcModeTransition(double omega2, double damping, double h) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    A(0, 1) = 1.0;
+    A(1, 0) = -omega2;
+    A(1, 1) = -damping;
+    A(1, 2) = 1.0;
+    return (A * h).exp();
+}
+
 DiscreteModalModel discretizeModal(const ModalPlant& p, double T) {
     if (!(T > 0) || !std::isfinite(T)) throw std::invalid_argument("discretizeModal: sample period must be > 0");
     const int m = p.numModes();
@@ -27,12 +36,7 @@ DiscreteModalModel discretizeModal(const ModalPlant& p, double T) {
     d.samplePeriod = T;
     for (Eigen::VectorXd* v : {&d.a11, &d.a12, &d.a21, &d.a22, &d.g1, &d.g2}) v->resize(m);
     for (int i = 0; i < m; ++i) {
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-        A(0, 1) = 1.0;
-        A(1, 0) = -p.omega2(i);
-        A(1, 1) = -p.damping(i);
-        A(1, 2) = 1.0;
-        const Eigen::Matrix3d E = (A * T).exp();
+        const Eigen::Matrix3d E = calcModeTransition(p.omega2(i), p.damping(i), T);
         d.a11(i) = E(0, 0);
         d.a12(i) = E(0, 1);
         d.a21(i) = E(1, 0);

@@ -41,6 +41,10 @@ struct DiscreteModalModel {
     Eigen::VectorXd calcSteadyOutputs(const Eigen::VectorXd& u) const;
 };
 
+/// exp([[0, 1, 0], [-omega2, -damping, 1], [0, 0, 0]] h): one mode over h
+/// with a held unit modal force; [[Ad, gamma], [0, 1]].
+Eigen::Matrix3d calcModeTransition(double omega2, double damping, double h);
+
 /// Discretise every retained mode at sample period T (s, > 0).
 DiscreteModalModel discretizeModal(const ModalPlant& plant, double T);
 

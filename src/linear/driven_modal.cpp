@@ -1,5 +1,7 @@
 #include "src/linear/driven_modal.hpp"
 
+#include "src/linear/discrete_modal.hpp"
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
@@ -22,12 +24,7 @@ DrivenModalModel::Piece makePiece(const ModalPlant& p, const std::vector<DriveSt
     for (std::size_t j = 0; j < nd; ++j)
         pc.decay[j] = drives[j].lagS > 0 ? std::exp(-h / drives[j].lagS) : 0.0;
     for (int i = 0; i < m; ++i) {
-        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-        A(0, 1) = 1.0;
-        A(1, 0) = -p.omega2(i);
-        A(1, 1) = -p.damping(i);
-        A(1, 2) = 1.0;
-        const Eigen::Matrix3d E = (A * h).exp();
+        const Eigen::Matrix3d E = calcModeTransition(p.omega2(i), p.damping(i), h);
         pc.a11(i) = E(0, 0);
         pc.a12(i) = E(0, 1);
         pc.a21(i) = E(1, 0);
@@ -42,7 +39,9 @@ DrivenModalModel::Piece makePiece(const ModalPlant& p, const std::vector<DriveSt
                 continue;
             }
             Eigen::Matrix4d B = Eigen::Matrix4d::Zero();
-            B.topLeftCorner<2, 2>() = A.topLeftCorner<2, 2>();
+            B(0, 1) = 1.0;
+            B(1, 0) = -p.omega2(i);
+            B(1, 1) = -p.damping(i);
             B(1, 2) = 1.0;
             B(2, 2) = -1.0 / drives[j].lagS;
             B(2, 3) = 1.0 / drives[j].lagS;

@@ -74,13 +74,9 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
     const model::BuiltSystem& sys = tel.built();
     ModalModel mm;
     // The equilibrium the nonlinear run starts from.
-    SimTK::State s0 = sys.defaultState();
-    tel.runState().upd(s0).setup = &setup;
+    mm.eq = findRunEquilibrium(tel, setup);
     const AxisCommands startCmd = setup.commands(0.0);
     const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
-    linear::EquilibriumOptions eo;
-    eo.initial = &s0;
-    mm.eq = linear::findEquilibrium(sys, pose, eo);
     // The structure alone (no run bound: no drive torque, wind or torque
     // step) at that configuration, for the linearisation.
     linear::Equilibrium lin = mm.eq;

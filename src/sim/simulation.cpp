@@ -140,16 +140,9 @@ struct Run::Impl {
 
     /// Equilibrium, feedforward inertias, preload; returns the start state.
     SimTK::State start() {
-        // The run's data in the state before the equilibrium: its forces (a
-        // torque step at t = 0, the wind at t = 0) act on the equilibrium as
-        // they act on the run.
-        SimTK::State s0 = sys.defaultState();
-        tel.runState().upd(s0).setup = &setup;
+        const linear::Equilibrium eq = findRunEquilibrium(tel, setup);
         const AxisCommands startCmd = setup.commands(0.0);
         const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
-        linear::EquilibriumOptions eo;
-        eo.initial = &s0;
-        linear::Equilibrium eq = linear::findEquilibrium(sys, pose, eo);
         result.holdingTorque = {eq.holdingTorqueAz, eq.holdingTorqueEl};
         SimTK::State s = eq.state;
         s.setTime(0.0);
@@ -267,6 +260,16 @@ struct Run::Impl {
         return {setup.controllers[0].inertia(), setup.controllers[1].inertia()};
     }
 };
+
+linear::Equilibrium findRunEquilibrium(const TelescopeSystem& tel, const RunSetup& setup) {
+    const model::BuiltSystem& sys = tel.built();
+    SimTK::State s0 = sys.defaultState();
+    tel.runState().upd(s0).setup = &setup;
+    const AxisCommands startCmd = setup.commands(0.0);
+    linear::EquilibriumOptions eo;
+    eo.initial = &s0;
+    return linear::findEquilibrium(sys, {startCmd.position[0], startCmd.position[1]}, eo);
+}
 
 RunSetup makeRunSetup(const PreparedCase& p) {
     const model::BuiltSystem& sys = p.telescope->built();

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "src/linear/mechanics.hpp"
 #include "src/sim/prepare.hpp"
 #include "src/sim/servo.hpp"
 #include "src/sim/statistics.hpp"
@@ -94,6 +95,11 @@ struct RunSnapshot {
 /// and lags, controllers (with placeholder feedforward inertias: the axis
 /// inertias need the equilibrium), commands, torque steps, wind. No observer.
 RunSetup makeRunSetup(const PreparedCase& p);
+
+/// The static equilibrium a run starts from: the start pose of the run's
+/// commands, with the run's forces at t = 0 acting (a torque step at t = 0,
+/// the wind at t = 0) as they act on the run. The state carries `setup`.
+linear::Equilibrium findRunEquilibrium(const TelescopeSystem& tel, const RunSetup& setup);
 
 class Run {
 public:
