@@ -9,6 +9,8 @@
 #include <urdf_parser/urdf_parser.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -230,6 +232,12 @@ std::string resolveMesh(const std::string& uri, const std::string& baseDir) {
             if (fs::is_directory(dir / name)) return (dir / name / rel).lexically_normal().string();
             if (dir.filename() == name) return (dir / rel).lexically_normal().string();
             if (dir == dir.root_path()) break;
+        }
+        // Then the shared folders, as ROS_PACKAGE_PATH would be searched.
+        for (const std::string& extra : allowedModelFileFolders()) {
+            const fs::path dir(extra);
+            if (fs::is_directory(dir / name)) return (dir / name / rel).lexically_normal().string();
+            if (dir.filename() == name) return (dir / rel).lexically_normal().string();
         }
         return (fs::absolute(baseDir) / rel).lexically_normal().string();
     }
@@ -629,19 +637,33 @@ private:
 
     /// Files a model references (meshes, superelement data) must lie inside
     /// the model's folder tree, symlinks resolved: a model from elsewhere
-    /// must not make the program read /etc/passwd or a device.
+    /// must not make the program read /etc/passwd or a device. The folders of
+    /// BORESIGHT_EXTRA_MODEL_FOLDERS (allowedModelFileFolders) are allowed too.
     void requireInsideModelTree(const TiXmlElement* el, const std::string& what, const std::string& path) const {
         std::error_code ec;
         const fs::path root = fs::weakly_canonical(fs::absolute(baseDir_), ec);
         if (ec) xml::fail(doc_, el, what + ": cannot resolve the model folder " + baseDir_ + ": " + ec.message());
         const fs::path resolved = fs::weakly_canonical(fs::path(path), ec);
         if (ec) xml::fail(doc_, el, what + ": cannot resolve " + path + ": " + ec.message());
-        auto r = root.begin(), p = resolved.begin();
-        for (; r != root.end() && p != resolved.end(); ++r, ++p)
+        if (isInsideFolder(resolved, root)) return;
+        const std::vector<std::string> extra = allowedModelFileFolders();
+        for (const std::string& folder : extra)
+            if (isInsideFolder(resolved, fs::path(folder))) return;
+        std::string also;
+        for (const std::string& folder : extra) also += (also.empty() ? "" : ", ") + folder;
+        xml::fail(doc_, el,
+                  what + " resolves to " + resolved.string() + ", outside the model's folder " + root.string() +
+                      (also.empty() ? std::string() : " and the folders of " + std::string(kExtraModelFoldersVariable) + " (" + also + ")") +
+                      "; a model may only reference files inside its own folder tree (or, for shared meshes, a folder "
+                      "listed in " + kExtraModelFoldersVariable + ")");
+    }
+
+    /// True if the resolved path lies in the resolved folder's tree.
+    static bool isInsideFolder(const fs::path& resolved, const fs::path& folder) {
+        auto r = folder.begin(), p = resolved.begin();
+        for (; r != folder.end() && p != resolved.end(); ++r, ++p)
             if (*r != *p) break;
-        if (r != root.end() && !(r->empty() && std::next(r) == root.end()))
-            xml::fail(doc_, el, what + " resolves to " + resolved.string() + ", outside the model's folder " +
-                                    root.string() + "; a model may only reference files inside its own folder tree");
+        return r == folder.end() || (r->empty() && std::next(r) == folder.end());
     }
 
     // Pass 3: bs: extension elements.
@@ -1071,6 +1093,30 @@ private:
 };
 
 }  // namespace
+
+std::vector<std::string> allowedModelFileFolders() {
+    std::vector<std::string> folders;
+    const char* value = std::getenv(kExtraModelFoldersVariable);
+    if (!value || !*value) return folders;
+    const std::string list(value);
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t colon = std::min(list.find(':', start), list.size());
+        const std::string entry = list.substr(start, colon - start);
+        start = colon + 1;
+        if (entry.empty()) continue;  // "a::b" or a trailing ':'
+        std::error_code ec;
+        if (!fs::is_directory(entry, ec))
+            throw InputError(kExtraModelFoldersVariable, "entry '" + entry + "'",
+                             "not a folder (the variable lists folders, separated by ':', that models may reference "
+                             "files in)");
+        const fs::path resolved = fs::weakly_canonical(fs::absolute(entry), ec);
+        if (ec) throw InputError(kExtraModelFoldersVariable, "entry '" + entry + "'", "cannot resolve: " + ec.message());
+        folders.push_back(resolved.string());
+    }
+    return folders;
+}
+
 
 Override parseOverride(const std::string& text, const std::string& origin) {
     auto eq = text.find('=');

@@ -39,6 +39,17 @@ struct ParseOptions {
     std::vector<Override> overrides;
 };
 
+/// Environment variable listing extra folders (':'-separated) that a model may
+/// reference meshes and data files in, besides its own folder tree (shared
+/// mesh libraries); package:// URIs are also looked up there. Documented in
+/// docs/model-format.md and docs/reliability.md.
+inline constexpr const char* kExtraModelFoldersVariable = "BORESIGHT_EXTRA_MODEL_FOLDERS";
+
+/// The folders of BORESIGHT_EXTRA_MODEL_FOLDERS, resolved (symlinks
+/// followed); empty if it is unset. Throws InputError naming the variable and
+/// the entry if an entry is not a folder.
+std::vector<std::string> allowedModelFileFolders();
+
 /// Read, parse and validate a model file. Throws InputError (file, element,
 /// reason) for any invalid content.
 ModelSpec loadModelSpec(const std::string& path, const ParseOptions& options = {});

@@ -4,12 +4,14 @@
 // and a bad value set by an override names the override and its origin.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "src/common/error.hpp"
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
 #include "src/model/xml_util.hpp"
+#include "support/test_util.hpp"
 
 namespace boresight::model {
 namespace {
@@ -86,6 +88,57 @@ TEST(HostileModels, OverrideErrorsNameTheOverride) {
     EXPECT_NE(msg.find("m.urdf"), std::string::npos) << msg;
     opt.overrides = {parseOverride("link[a]/inertial/mass@value=abc", "--set")};
     EXPECT_NE(errorOf(xml, opt).find("'abc' is not a finite number"), std::string::npos) << errorOf(xml, opt);
+}
+
+/// Sets an environment variable for one scope (the tests of one executable
+/// run in one process, one after the other).
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const std::string& value) : name_(name) { ::setenv(name, value.c_str(), 1); }
+    ~ScopedEnv() { ::unsetenv(name_); }
+
+private:
+    const char* name_;
+};
+
+TEST(HostileModels, MeshesOutsideTheModelTreeOnlyFromTheListedFolders) {
+    const testing::TempDir dir;
+    std::filesystem::create_directories(dir / "model");
+    std::filesystem::create_directories(dir / "shared/parts");
+    std::filesystem::create_directories(dir / "other");
+    dir.write("shared/parts/box.stl", "solid box\nendsolid box\n");
+    dir.write("other/box.stl", "solid box\nendsolid box\n");
+    auto model = [&](const std::string& uri) {
+        return "<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"" + uri +
+               "\"/></geometry></visual></link></robot>";
+    };
+    auto error = [&](const std::string& uri) {
+        try {
+            loadModelSpecFromString(model(uri), "m.urdf", (dir / "model").string());
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string shared = (dir / "shared/parts/box.stl").string();
+    EXPECT_NE(error(shared).find("outside the model's folder"), std::string::npos) << error(shared);
+    {
+        const ScopedEnv env(kExtraModelFoldersVariable, "::" + (dir / "shared").string() + ":");
+        EXPECT_EQ(error(shared), "");
+        EXPECT_EQ(error("package://parts/box.stl"), "");  // looked up in the listed folders too
+        const std::string other = (dir / "other/box.stl").string();
+        const std::string e = error(other);
+        EXPECT_NE(e.find("outside the model's folder"), std::string::npos) << e;
+        EXPECT_NE(e.find(std::string("the folders of ") + kExtraModelFoldersVariable), std::string::npos) << e;
+        // ".." cannot climb out of a listed folder.
+        EXPECT_NE(error((dir / "shared/../other/box.stl").string()).find("outside"), std::string::npos);
+    }
+    {
+        const ScopedEnv env(kExtraModelFoldersVariable, (dir / "missing").string());
+        const std::string e = error(shared);
+        EXPECT_NE(e.find(kExtraModelFoldersVariable), std::string::npos) << e;
+        EXPECT_NE(e.find("not a folder"), std::string::npos) << e;
+    }
 }
 
 }  // namespace
