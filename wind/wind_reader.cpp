@@ -8,6 +8,7 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 #include "src/common/units.hpp"
 
 namespace boresight::wind {
@@ -30,13 +31,11 @@ std::string trim(const std::string& s) {
     return s.substr(a, b - a);
 }
 
-// Printable excerpt of a field for messages.
-std::string shown(const std::string& s) {
-    std::string r;
-    for (char c : s.substr(0, 40)) r += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-    if (s.size() > 40) r += "...";
-    return "'" + r + "'";
-}
+// Printable excerpt of a field for messages. Wind files need not be UTF-8
+// (loggers write Latin-1 station names in headers), so control and non-ASCII
+// bytes are shown as \xNN: a message is always valid UTF-8, also when it ends
+// up in a campaign database or a JSON file.
+std::string shown(const std::string& s) { return quoteForMessage(s, 40); }
 
 struct Line {
     std::size_t number;  // 1-based
@@ -156,7 +155,7 @@ int findColumn(const std::vector<std::string>& names, const std::string& want) {
 
 std::string listColumns(const std::vector<std::string>& names) {
     std::string s;
-    for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+    for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + quoteForMessage(names[i], 40);
     return s;
 }
 
@@ -220,7 +219,7 @@ Layout resolveLayout(const std::string& file, std::size_t headerLine, const std:
         for (std::size_t j = i + 1; j < used.size(); ++j)
             if (used[i] >= 0 && used[i] == used[j])
                 throw InputError(file, lineWhere(headerLine),
-                                 "column '" + names[used[i]] + "' is mapped to two roles");
+                                 "column " + shown(names[used[i]]) + " is mapped to two roles");
     return L;
 }
 
@@ -232,7 +231,7 @@ void checkUnits(const std::string& file, std::size_t line, const std::vector<std
         for (const auto& o : ok)
             if (u == o) return;
         throw InputError(file, lineWhere(line),
-                         "column " + names[c] + " has units " + shown(units[c]) + ", expected " + expected +
+                         "column " + shown(names[c]) + " has units " + shown(units[c]) + ", expected " + expected +
                              " (boresight does not convert units; fix the file's units line if they are wrong)");
     };
     const std::vector<std::string> speedUnits = {"m/s", "m s-1", "m/sec", "meters/second", "m s^-1"};

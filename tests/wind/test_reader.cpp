@@ -211,7 +211,13 @@ TEST(WindReader, MalformedToa5FilesGiveFileLineAndReason) {
     std::string cms = kToa5Header;
     cms.replace(cms.find("\"m/s\""), 5, "\"cm/s\"");
     auto fc = dir.write("cms.dat", cms + toa5Rows(3));
-    expectInputError(fc.string(), "line 3", "column Ux has units 'cm/s', expected m/s");
+    expectInputError(fc.string(), "line 3", "column 'Ux' has units 'cm/s', expected m/s");
+    // Latin-1 bytes (not UTF-8) in a header: shown as \xNN, so the message
+    // stays valid UTF-8 wherever it is stored.
+    std::string latin = kToa5Header;
+    latin.replace(latin.find("\"m/s\""), 5, "\"\xb5m/s\"");
+    auto fl = dir.write("latin1.dat", latin + toa5Rows(3));
+    expectInputError(fl.string(), "line 3", "column 'Ux' has units '\\xB5m/s', expected m/s");
     // Header only.
     auto fh = dir.write("header.dat", kToa5Header);
     expectInputError(fh.string(), "", "no data records");
