@@ -3,6 +3,12 @@
 # assembled in build/python/boresight/ (import with PYTHONPATH=build/python),
 # installed by `cmake --install` into BORESIGHT_PYTHON_INSTALL_DIR.
 file(GLOB _py_bind_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# No link-time optimisation (pybind11's default in Release): the bindings are
+# thin wrappers over the library, and the LTO link of the module alone took
+# about two minutes of every clean build (CI).
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(boresight_py MODULE ${_py_bind_sources})
 target_link_libraries(boresight_py PRIVATE boresight)
 target_include_directories(boresight_py PRIVATE ${CMAKE_SOURCE_DIR})
