@@ -19,6 +19,11 @@ option(BORESIGHT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(BORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # libFuzzer targets in fuzz/ (clang; implies BORESIGHT_SANITIZE).
 option(BORESIGHT_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+# Precompiled headers (Simbody, Eigen, nlohmann/json, yaml-cpp, the standard
+# library) for every target: about a third less compile time. Used by the
+# sanitizer build (scripts/sanitize.sh); off by default because ccache does
+# not cache translation units that use a precompiled header.
+option(BORESIGHT_PCH "Precompile the heavy third-party headers for every target" OFF)
 
 # --- Python module (python/, docs/python.md) ---
 # Built for Debian's /usr/bin/python3, which sees the python3-* packages
@@ -165,4 +170,29 @@ endif()
 
 if(BORESIGHT_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+if(BORESIGHT_PCH)
+  # Each target compiles its own header (the test executables' flags differ
+  # from the library's); headers included by most translation units only.
+  set(_pch_headers <Simbody.h> <Eigen/Dense> <nlohmann/json.hpp> <yaml-cpp/yaml.h>
+      <algorithm> <cmath> <filesystem> <functional> <map> <memory> <sstream> <string> <vector>)
+  set(_pch_targets boresight boresight_cli boresight_test_support)
+  foreach(m common model lti linear sim pointing scan campaign controllers wind viz cli)
+    list(APPEND _pch_targets tests_${m})
+  endforeach()
+  foreach(f model override wind case sweep)
+    list(APPEND _pch_targets fuzz_${f})
+  endforeach()
+  foreach(l common model wind sim)
+    list(APPEND _pch_targets fuzz_lib_${l})
+  endforeach()
+  foreach(t ${_pch_targets})
+    if(TARGET ${t})
+      get_target_property(_type ${t} TYPE)
+      if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+        target_precompile_headers(${t} PRIVATE ${_pch_headers})
+      endif()
+    endif()
+  endforeach()
 endif()

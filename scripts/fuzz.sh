@@ -13,7 +13,8 @@ shift || true
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(model override case sweep wind)
 
-build=build-fuzz
+# FUZZ_BUILD_DIR: the build folder (default build-fuzz; scripts/sanitize.sh uses build-asan).
+build=${FUZZ_BUILD_DIR:-build-fuzz}
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found: scripts/install-deps.sh --fuzz" >&2; exit 2; }
 if [[ ! -f $build/CMakeCache.txt ]]; then
   CC=clang CXX=clang++ cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release -DBORESIGHT_FUZZ=ON \
@@ -57,8 +58,14 @@ for t in "${targets[@]}"; do
           -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "../../corpus/$t" >"fuzz.log" 2>&1); then
     status=1
     echo "fuzz_$t: FINDING; reproducer(s) in $build/findings/$t:"
-    ls "$build/findings/$t" | grep -E '^(crash|leak|timeout|oom)-' || true
     grep -E 'ERROR|runtime error|uncaught|SUMMARY' "$log" | head -20 || true
+    # The reproducer itself, so that a CI log is enough to replay the finding:
+    # base64 -d > FILE; build-fuzz/fuzz/fuzz_<target> FILE
+    for r in "$build/findings/$t"/{crash,leak,timeout,oom}-*; do
+      [[ -f $r ]] || continue
+      echo "--- reproducer $r ($(stat -c %s "$r") bytes), base64 of the first 8 KiB:"
+      head -c 8192 "$r" | base64
+    done
   fi
   grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec|^stat::peak_rss_mb' "$log" | sed "s/^/fuzz_$t: /" || true
 done

@@ -3,7 +3,8 @@
 # Idempotent: installs only what is missing; run as root (or with sudo).
 # Usage: scripts/install-deps.sh [--test] [--fuzz]
 #   --test adds the test-only tools; --fuzz adds clang with libFuzzer and the
-#   sanitizer runtimes (scripts/fuzz.sh, docs/reliability.md; not needed by the tests)
+#   sanitizer runtimes (the sanitizer stage of scripts/test.sh: scripts/sanitize.sh,
+#   scripts/fuzz.sh, docs/reliability.md)
 set -euo pipefail
 
 packages=(

@@ -29,9 +29,18 @@ function(boresight_module_tests module)
     PROPERTIES LABELS ${module})
 endfunction()
 
-foreach(module common model lti linear sim pointing scan campaign controllers wind viz cli)
+# BORESIGHT_TEST_MODULES: the modules whose tests are built (default all; the
+# sanitizer stage of scripts/test.sh builds the input-facing ones only).
+set(_all_test_modules common model lti linear sim pointing scan campaign controllers wind viz cli)
+set(BORESIGHT_TEST_MODULES "${_all_test_modules}" CACHE STRING "Test modules to build (a ;-list of: ${_all_test_modules})")
+foreach(module ${BORESIGHT_TEST_MODULES})
+  if(NOT module IN_LIST _all_test_modules)
+    message(FATAL_ERROR "BORESIGHT_TEST_MODULES: unknown module '${module}' (known: ${_all_test_modules})")
+  endif()
   boresight_module_tests(${module})
 endforeach()
 # tests/sim/test_step_allocations.cpp attributes heap allocations to their
 # callers by symbol name: the binary's own symbols must be visible to dladdr.
-target_link_options(tests_sim PRIVATE -rdynamic)
+if(TARGET tests_sim)
+  target_link_options(tests_sim PRIVATE -rdynamic)
+endif()
