@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "viz/plot.hpp"
 
@@ -20,6 +21,8 @@ struct Trace {
     std::array<std::array<double, 3>, 2> staticRad{}, dynamicRad{};
     double statsStart = 0;
 };
+
+constexpr const char* kPalette3[3] = {"#1f77b4", "#ff7f0e", "#2ca02c"};   // total, control, residual
 
 constexpr const char* kChannels[2][3] = {{"pe_xel", "ctrl_xel", "res_xel"}, {"pe_el", "ctrl_el", "res_el"}};
 
@@ -97,6 +100,68 @@ void writePointingPlot(const sim::RunDirectory& run, const std::string& title, c
     for (int a = 0; a < 2; ++a)
         for (int k = 0; k < 3; ++k) tr.v[a][k] = run.readChannel(kChannels[a][k]);
     plotTrace(tr, title, basePath);
+}
+
+void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath) {
+    const sim::RunSpectra& sp = run.spectra;
+    if (sp.empty())
+        throw InputError("", "spectra", "the run has no spectra (fewer than 32 samples in the statistics window)");
+    const double fTop = sp.freqHz.back();
+    std::string modeList;
+    int listed = 0;
+    for (const sim::RunMode& m : run.modes)
+        if (m.frequencyHz > 0 && m.frequencyHz <= fTop && listed < 6)
+            modeList += std::string(listed++ ? ", " : "") + formatGeneral(m.frequencyHz, 3);
+    Figure fig;
+    fig.title = title;
+    const char* axisName[2] = {"XEL", "EL"};
+    const char* what[3] = {"total", "control", "residual"};
+    const double a = units::radToArcsec(1.0);
+    for (int ax = 0; ax < 2; ++ax) {
+        Panel p;
+        p.title = std::string(axisName[ax]) + " pointing error: PSD (solid) and cumulative RMS (dashed)";
+        if (!modeList.empty()) p.title += "; grey: locked-rotor modes (" + modeList + (listed < 6 ? "" : ", ...") + " Hz)";
+        p.xLabel = "frequency [Hz]";
+        p.yLabel = "PSD [arcsec^2/Hz]";
+        p.y2Label = "cumulative RMS [arcsec]";
+        p.logX = p.logY = true;
+        p.xRange = std::make_pair(sp.freqHz[1], fTop);
+        for (int k = 0; k < 3; ++k) {
+            const int c = 2 * k + ax;   // pe_xel, pe_el, ctrl_xel, ctrl_el, res_xel, res_el
+            Series psd, cum;
+            psd.label = std::string(what[k]) + " PSD";
+            cum.label = std::string(what[k]) + " cumulative RMS, " +
+                        formatFixed(sp.cumulativeRms[c].back() * a, 3) + "\"";
+            psd.color = cum.color = kPalette3[k];
+            cum.dash = "dash";
+            cum.rightAxis = true;
+            psd.lineWidth = k == 0 ? 1.6 : 1.1;
+            // Bins grouped about 1 % wide in frequency (every bin below 100 x
+            // the resolution): a few hundred points per curve on the log axis.
+            // The PSD is the group's mean, the cumulative RMS its value at the
+            // group's last bin.
+            for (std::size_t i = 1; i < sp.freqHz.size();) {
+                const std::size_t end = std::min(sp.freqHz.size(), std::max(i + 1, i + i / 100));
+                double f = 0, v = 0;
+                for (std::size_t k = i; k < end; ++k) {
+                    f += sp.freqHz[k];
+                    v += sp.psd[c][k];
+                }
+                psd.x.push_back(f / double(end - i));
+                psd.y.push_back(v / double(end - i) * a * a);
+                cum.x.push_back(sp.freqHz[end - 1]);
+                cum.y.push_back(sp.cumulativeRms[c][end - 1] * a);
+                i = end;
+            }
+            p.series.push_back(std::move(psd));
+            p.series.push_back(std::move(cum));
+        }
+        for (const sim::RunMode& m : run.modes)
+            if (m.frequencyHz >= sp.freqHz[1] && m.frequencyHz <= fTop) p.markers.push_back({true, m.frequencyHz, ""});
+        p.legendPosition = "bottom left";
+        fig.panels.push_back(std::move(p));
+    }
+    writeFigure(fig, basePath);
 }
 
 }  // namespace boresight::viz

@@ -18,4 +18,11 @@ void writePointingPlot(const sim::RunResult& run, const std::string& title, cons
 /// file and dataset if a channel is missing.
 void writePointingPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath);
 
+/// Spectra of a run (RunResult::spectra): XEL and EL panels with the PSD of
+/// the total pointing error, its control and its residual part (arcsec^2/Hz,
+/// log-log) and their cumulative RMS (arcsec, right axis, dashed), the
+/// run's modes (RunResult::modes) as vertical lines. Throws InputError if
+/// the run has no spectra (statistics window too short).
+void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath);
+
 }  // namespace boresight::viz

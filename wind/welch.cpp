@@ -10,7 +10,7 @@
 
 namespace boresight::wind {
 
-WelchPsd calcWelchPsd(const std::vector<double>& x, double rateHz, std::size_t L) {
+WelchPsd calcWelchPsd(const std::vector<double>& x, double rateHz, std::size_t L, SegmentMean segmentMean) {
     if (!(rateHz > 0) || !std::isfinite(rateHz)) throw InputError("", "Welch PSD", "sampling rate must be positive");
     if (L < 8) throw InputError("", "Welch PSD", "segment length must be at least 8 samples");
     if (L > x.size())
@@ -46,7 +46,7 @@ WelchPsd calcWelchPsd(const std::vector<double>& x, double rateHz, std::size_t L
             ++r.segmentsSkipped;
             continue;
         }
-        mean /= double(L);
+        mean = segmentMean == SegmentMean::Remove ? mean / double(L) : 0.0;
         for (std::size_t j = 0; j < L; ++j) in[j] = {(x[s + j] - mean) * win[j], 0.0};
         fft.fwd(out.data(), in.data(), static_cast<Eigen::Index>(L));
         for (std::size_t k = 0; k < nf; ++k) r.psd[k] += std::norm(out[k]);

@@ -17,13 +17,21 @@ struct WelchPsd {
     std::size_t segmentsSkipped = 0;  ///< segments left out because they contain NaN/Inf samples
 };
 
+/// What is subtracted from each segment before windowing.
+enum class SegmentMean {
+    Remove,  ///< the segment's own mean (wind data: slow drift between segments is not turbulence)
+    Keep     ///< nothing: the caller removed the mean of the whole series, so content slower than a
+             ///< segment stays in the lowest bins and the PSD integrates to the whole variance
+};
+
 /// Welch PSD of x sampled at rateHz, segments of segmentLength samples
 /// (periodic Hann window w_j = 0.5 (1 - cos(2 pi j / L))), hop L/2.
 /// Segments containing a non-finite sample are skipped (counted). Scaling:
 /// P_k = c_k |X_k|^2 / (rate * sum w_j^2), c_k = 2 except at 0 and Nyquist.
 /// Throws InputError("", "Welch PSD", ...) if segmentLength < 8, exceeds the
 /// series length, rateHz <= 0, or no segment is finite.
-WelchPsd calcWelchPsd(const std::vector<double>& x, double rateHz, std::size_t segmentLength);
+WelchPsd calcWelchPsd(const std::vector<double>& x, double rateHz, std::size_t segmentLength,
+                      SegmentMean mean = SegmentMean::Remove);
 
 /// Mean of values over logarithmically spaced frequency bands.
 struct BandAverage {

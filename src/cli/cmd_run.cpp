@@ -10,8 +10,10 @@
 #include "src/cli/output_checks.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "src/sim/run_output.hpp"
+#include "viz/run_plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,6 +51,17 @@ void run(const RunArgs& a) {
     }, po);
     const std::string dir = sim::writeRunDirectory(out, r.prepared.spec, r.result, r.provenance);
     const auto& res = r.result;
+    // The spectra plot beside the data (psd.csv, /psd): a failure to draw it
+    // (no gnuplot) does not fail the run.
+    if (!res.spectra.empty()) {
+        try {
+            viz::writeSpectraPlot(res, c.name + ": pointing error spectra over " + formatShortest(res.statsStart) +
+                                           "-" + formatShortest(res.statsEnd) + " s",
+                                  (fs::path(dir) / "psd").string());
+        } catch (const std::exception& e) {
+            std::cerr << "boresight: warning: psd.png not written: " << e.what() << "\n";
+        }
+    }
     char line[512];
     std::snprintf(line, sizeof line,
                   "%s: %s, %.1f s simulated in %.1f s (RTF %.1f); dynamic PE XEL %.4f EL %.4f arcsec "
@@ -75,8 +88,9 @@ CommandRegistrar reg(40, [](CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "run",
         "Run one case: static equilibrium at the commanded pose, then the structure integrated with the servo loops "
-        "in the loop (and wind/scan excitation), writing summary.json, timeseries.h5 and case.resolved.yaml to the "
-        "run directory. Case format: docs/case-format.md.");
+        "in the loop (and wind/scan excitation), writing summary.json, timeseries.h5, case.resolved.yaml and the "
+        "pointing-error spectra (psd.csv, psd.png: Welch PSD and cumulative RMS, modes marked) to the run directory. "
+        "Case format and outputs: docs/case-format.md.");
     cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
     cmd->add_option("--out", args->out, "Run directory (default: runs/<case name>); replaced when the run completes");
     CLI::Option* duration =

@@ -111,12 +111,19 @@ std::map<std::string, double> kineticEnergyShares(const BuiltSystem& sys, const 
 }
 
 ModalResult computeModes(const BuiltSystem& sys, const ModalOptions& opt) {
+    Equilibrium eq = findEquilibrium(sys, opt.pose);
+    MechanicalModel mech = linearizeMechanics(sys, eq.state);
+    return calcModes(sys, std::move(eq), std::move(mech), opt.drives);
+}
+
+ModalResult calcModes(const BuiltSystem& sys, Equilibrium equilibrium, MechanicalModel mechanics,
+                      DriveCondition drives) {
     ModalResult r;
-    r.equilibrium = findEquilibrium(sys, opt.pose);
-    r.mechanics = linearizeMechanics(sys, r.equilibrium.state);
+    r.equilibrium = std::move(equilibrium);
+    r.mechanics = std::move(mechanics);
     const int n = static_cast<int>(r.mechanics.M.rows());
     std::vector<bool> locked(n, false);
-    if (opt.drives == DriveCondition::Locked)
+    if (drives == DriveCondition::Locked)
         for (const auto& d : sys.drives) locked[motorDof(sys, r.equilibrium.state, d)] = true;
     for (int i = 0; i < n; ++i)
         if (!locked[i]) r.activeDofs.push_back(i);

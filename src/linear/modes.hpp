@@ -42,6 +42,12 @@ struct ModalResult {
 /// matching options.gravity.
 ModalResult computeModes(const model::BuiltSystem& sys, const ModalOptions& options);
 
+/// The same from an equilibrium and its linearised mechanics that the caller
+/// already has (a run's start; no second linearisation). RunError if the
+/// eigenproblem fails.
+ModalResult calcModes(const model::BuiltSystem& sys, Equilibrium equilibrium, MechanicalModel mechanics,
+                      DriveCondition drives);
+
 /// Motion of one body in a mode shape: displacement of its mass centre and its
 /// rotation, in the site frame, for the shape scaled so that the largest of
 /// the mass-centre displacements and 10 m x the rotations over all bodies is

@@ -79,11 +79,13 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
     const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
     // The structure alone (no run bound: no drive torque, wind or torque
     // step) at that configuration, for the linearisation.
-    linear::Equilibrium lin = mm.eq;
-    tel.runState().upd(lin.state).setup = nullptr;
-    lin.state.setTime(0.0);
-    sys.system.realize(lin.state, SimTK::Stage::Velocity);
+    const linear::Equilibrium lin = structureAlone(tel, mm.eq);
     const linear::MechanicalModel mech = linear::linearizeMechanics(sys, lin.state);
+    try {
+        result.modes = calcRunModes(tel, lin, mech);
+    } catch (const RunError& e) {
+        result.warnings.push_back(std::string("no modes to mark on the spectra: ") + e.what());
+    }
 
     linear::PlantRequest request;
     request.pose = pose;

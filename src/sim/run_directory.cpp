@@ -153,7 +153,8 @@ std::string readStringAttr(const H5::H5Object& obj, const std::string& name) {
 }  // namespace
 
 const std::vector<std::string>& runDirectoryFiles() {
-    static const std::vector<std::string> files = {"summary.json", "timeseries.h5", "case.resolved.yaml"};
+    static const std::vector<std::string> files = {"summary.json", "timeseries.h5", "case.resolved.yaml", "psd.csv",
+                                                   "psd.png",      "psd.svg",       "psd.gp",             "psd.dat"};
     return files;
 }
 

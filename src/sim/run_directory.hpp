@@ -24,7 +24,7 @@
 
 namespace boresight::sim {
 
-/// Files a run writes into its directory.
+/// Files a run writes into its directory (psd.png/.svg/.gp/.dat: the plot `boresight run` adds).
 const std::vector<std::string>& runDirectoryFiles();
 
 /// summary.json as read. Statistics in rad, times in s; a statistic written

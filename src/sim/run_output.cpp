@@ -16,6 +16,7 @@
 #include "boresight/version.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "src/common/utc_time.hpp"
 
@@ -47,7 +48,59 @@ void writeVector(H5::Group& g, const std::string& name, const std::vector<double
     writeAttr(ds, "units", unit);
 }
 
+void writeAttr(H5::H5Object& obj, const std::string& name, double value) {
+    H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+    a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+/// The spectra group /psd (SI units): frequencies, PSD and cumulative RMS
+/// per channel, the marked modes, the Welch settings as attributes.
+void writeSpectraGroup(H5::H5File& file, const RunResult& r) {
+    const RunSpectra& sp = r.spectra;
+    H5::Group g = file.createGroup("/psd");
+    writeAttr(g, "method", "Welch: periodic Hann window, 50 % overlap, mean of the statistics window removed (not "
+                           "per segment), one-sided, scaled to the window's mean square (welch_scale)");
+    writeAttr(g, "sample_rate_hz", sp.sampleRateHz);
+    writeAttr(g, "segment_length", static_cast<double>(sp.segmentLength));
+    writeAttr(g, "segments", static_cast<double>(sp.segments));
+    writeAttr(g, "samples", static_cast<double>(sp.samples));
+    writeVector(g, "freq_hz", sp.freqHz, "Hz");
+    const auto& names = spectrumChannelNames();
+    std::string order = "freq_hz";
+    for (int c = 0; c < kSpectrumChannels; ++c) {
+        writeVector(g, names[c], sp.psd[c], "rad^2/Hz");
+        writeVector(g, names[c] + "_cumulative_rms", sp.cumulativeRms[c], "rad");
+        writeAttr(g, "welch_scale_" + names[c], sp.empty() ? 0.0 : sp.welchScale[c]);
+        order += "," + names[c];
+    }
+    writeAttr(g, "columns", order);
+    std::vector<double> f, zeta;
+    for (const RunMode& m : r.modes) {
+        f.push_back(m.frequencyHz);
+        zeta.push_back(m.dampingRatio);
+    }
+    writeVector(g, "mode_frequency_hz", f, "Hz");
+    writeVector(g, "mode_damping_ratio", zeta, "1");
+}
+
 }  // namespace
+
+std::string spectraCsv(const RunResult& r) {
+    const RunSpectra& sp = r.spectra;
+    const auto& names = spectrumChannelNames();
+    std::string out = "freq_hz";
+    for (int c = 0; c < kSpectrumChannels; ++c) out += "," + names[c] + "_psd_arcsec2_per_hz";
+    for (int c = 0; c < kSpectrumChannels; ++c) out += "," + names[c] + "_cumulative_rms_arcsec";
+    out += "\n";
+    const double a = units::radToArcsec(1.0);
+    for (std::size_t k = 0; k < sp.freqHz.size(); ++k) {
+        out += formatShortest(sp.freqHz[k]);
+        for (int c = 0; c < kSpectrumChannels; ++c) out += "," + formatGeneral(sp.psd[c][k] * a * a, 10);
+        for (int c = 0; c < kSpectrumChannels; ++c) out += "," + formatGeneral(sp.cumulativeRms[c][k] * a, 10);
+        out += "\n";
+    }
+    return out;
+}
 
 Provenance collectProvenance(const CaseSpec& c) {
     Provenance p;
@@ -101,6 +154,31 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
                       {"max_eigenvalue_shift", m.maxEigenvalueShift},
                       {"linearize_s", m.linearizeS}};
     }
+    {
+        const RunSpectra& sp = r.spectra;
+        nlohmann::json spec;
+        if (sp.empty()) spec = nullptr;
+        else {
+            nlohmann::json scale;
+            const auto& names = spectrumChannelNames();
+            for (int c = 0; c < kSpectrumChannels; ++c) scale[names[c]] = sp.welchScale[c];
+            spec = {{"file", "psd.csv"},
+                    {"sample_rate_hz", sp.sampleRateHz},
+                    {"samples", sp.samples},
+                    {"segment_length", sp.segmentLength},
+                    {"segment_s", double(sp.segmentLength) / sp.sampleRateHz},
+                    {"segments", sp.segments},
+                    {"resolution_hz", sp.sampleRateHz / double(sp.segmentLength)},
+                    {"window", "hann"},
+                    {"overlap", 0.5},
+                    {"welch_scale", scale}};
+        }
+        j["spectra"] = spec;
+        nlohmann::json modes = nlohmann::json::array();
+        for (const RunMode& m : r.modes)
+            modes.push_back({{"frequency_hz", m.frequencyHz}, {"damping_ratio", m.dampingRatio}, {"label", m.label}});
+        j["modes"] = modes;
+    }
     j["seed"] = c.seed;
     if (!r.windDescription.empty())
         j["wind"] = {{"description", r.windDescription}, {"rms_speed_ms", r.windRmsSpeedMs}};
@@ -131,6 +209,7 @@ void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult
         H5::DataSet q = fr.createDataSet("q", H5::PredType::NATIVE_DOUBLE, space);
         if (nf > 0 && nq > 0) q.write(rec.frameQ.data(), H5::PredType::NATIVE_DOUBLE);
         writeAttr(q, "units", "generalized coordinates of the model (rad, m), Simbody order");
+        writeSpectraGroup(file, r);
         file.close();
     } catch (const H5::Exception& e) {
         throw RunError("cannot write " + path + ": HDF5: " + e.getDetailMsg());
@@ -208,6 +287,7 @@ std::string writeRunDirectory(const std::string& dirIn, const CaseSpec& c, const
     fs::create_directories(tmp);
 
     writeTimeseries((tmp / "timeseries.h5").string(), c, r);
+    writeFileAtomic(tmp / "psd.csv", spectraCsv(r));
 
     // Emitted by yaml-cpp, so paths and host names with quotes, colons or
     // non-ASCII characters stay valid YAML. The case text as a literal block

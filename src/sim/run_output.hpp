@@ -2,8 +2,10 @@
 // Writing the run directory (docs/case-format.md, "Outputs"; the format and
 // its reader: src/sim/run_directory.hpp):
 //   summary.json        pointing statistics (arcsec), timings, status
-//   timeseries.h5       recorded signals (SI units, see each dataset's "units")
-//                       and body coordinates for rendering (/frames)
+//   timeseries.h5       recorded signals (SI units, see each dataset's "units"),
+//                       body coordinates for rendering (/frames) and the
+//                       spectra of the statistics window (/psd)
+//   psd.csv             the spectra in arcsec (spectra.hpp)
 //   case.resolved.yaml  the case as read plus resolved paths and provenance
 // The directory is written next to the target and renamed into place when
 // complete; an existing run of the same name is replaced only then.
@@ -19,6 +21,11 @@ namespace boresight::sim {
 
 /// summary.json content.
 nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r);
+
+/// psd.csv content: freq_hz, then the PSD (arcsec^2/Hz) and the cumulative
+/// RMS (arcsec) of each spectrum channel; only the header for a run without
+/// spectra.
+std::string spectraCsv(const RunResult& r);
 
 /// Write timeseries.h5 (atomically) to `path`.
 void writeTimeseries(const std::string& path, const CaseSpec& c, const RunResult& r);

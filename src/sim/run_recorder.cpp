@@ -107,6 +107,8 @@ RunResult RunRecorder::finish() {
     r.total = {stats(0), stats(1)};
     r.control = {stats(2), stats(3)};
     r.residual = {stats(4), stats(5)};
+    // The statistics samples are those of the window (recorded from settling on).
+    r.spectra = calcRunSpectra(statT_, statX_);
     return std::move(r);
 }
 

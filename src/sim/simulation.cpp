@@ -7,6 +7,7 @@
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/mechanics.hpp"
+#include "src/linear/modes.hpp"
 #include "src/linear/servo_model.hpp"
 #include "src/pointing/optics.hpp"
 #include "src/sim/modal_run.hpp"
@@ -141,6 +142,12 @@ struct Run::Impl {
     /// Equilibrium, feedforward inertias, preload; returns the start state.
     SimTK::State start() {
         const linear::Equilibrium eq = findRunEquilibrium(tel, setup);
+        try {
+            const linear::Equilibrium alone = structureAlone(tel, eq);
+            result.modes = calcRunModes(tel, alone, linear::linearizeMechanics(sys, alone.state));
+        } catch (const RunError& e) {
+            result.warnings.push_back(std::string("no modes to mark on the spectra: ") + e.what());
+        }
         const AxisCommands startCmd = setup.commands(0.0);
         const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
         result.holdingTorque = {eq.holdingTorqueAz, eq.holdingTorqueEl};
@@ -271,6 +278,22 @@ linear::Equilibrium findRunEquilibrium(const TelescopeSystem& tel, const RunSetu
     return linear::findEquilibrium(sys, {startCmd.position[0], startCmd.position[1]}, eo);
 }
 
+linear::Equilibrium structureAlone(const TelescopeSystem& tel, const linear::Equilibrium& runEquilibrium) {
+    linear::Equilibrium lin = runEquilibrium;
+    tel.runState().upd(lin.state).setup = nullptr;
+    lin.state.setTime(0.0);
+    tel.built().system.realize(lin.state, SimTK::Stage::Velocity);
+    return lin;
+}
+
+std::vector<RunMode> calcRunModes(const TelescopeSystem& tel, const linear::Equilibrium& eq,
+                                  const linear::MechanicalModel& mech) {
+    const linear::ModalResult m = linear::calcModes(tel.built(), eq, mech, linear::DriveCondition::Locked);
+    std::vector<RunMode> out;
+    for (const linear::Mode& mode : m.modes) out.push_back({mode.frequencyHz, mode.dampingRatio, mode.label});
+    return out;
+}
+
 RunSetup makeRunSetup(const PreparedCase& p) {
     const model::BuiltSystem& sys = p.telescope->built();
     const control::ControlConfig& control = *p.control;
@@ -317,6 +340,7 @@ Run::Run(const PreparedCase& p, const RunSnapshot& saved) : impl_(std::make_uniq
     r.result.initialPeXel = part.initialPeXel;
     r.result.initialPeEl = part.initialPeEl;
     r.result.warnings = part.warnings;
+    r.result.modes = part.modes;
     r.divergence = part.error;
     r.wallBefore = saved.wallS;
     r.stepsBefore = part.integratorSteps;

@@ -18,6 +18,7 @@
 #include "src/linear/mechanics.hpp"
 #include "src/sim/prepare.hpp"
 #include "src/sim/servo.hpp"
+#include "src/sim/spectra.hpp"
 #include "src/sim/statistics.hpp"
 
 namespace boresight::sim {
@@ -73,6 +74,10 @@ struct RunResult {
     std::vector<std::string> warnings;           // things the user should know about the run
     std::string windDescription;                 // "" without wind
     double windRmsSpeedMs = 0;
+    RunSpectra spectra;                          // of the statistics window (empty if too short)
+    /// Locked-rotor modes of the structure at the run's start equilibrium, ascending
+    /// (empty if the modal analysis failed: a warning says why).
+    std::vector<RunMode> modes;
     bool ok() const { return status == RunStatus::Ok; }
 };
 
@@ -100,6 +105,17 @@ RunSetup makeRunSetup(const PreparedCase& p);
 /// commands, with the run's forces at t = 0 acting (a torque step at t = 0,
 /// the wind at t = 0) as they act on the run. The state carries `setup`.
 linear::Equilibrium findRunEquilibrium(const TelescopeSystem& tel, const RunSetup& setup);
+
+/// The structure alone at a run's equilibrium: the same configuration with
+/// no run bound (no drive torque, wind or torque step acting), realized to
+/// Velocity at t = 0; what the linearisation of a run is taken about.
+linear::Equilibrium structureAlone(const TelescopeSystem& tel, const linear::Equilibrium& runEquilibrium);
+
+/// The locked-rotor modes (as `boresight modes` lists them) of the structure
+/// alone at `eq` from its linearised mechanics `mech` (no second
+/// linearisation). RunError if the eigenproblem fails.
+std::vector<RunMode> calcRunModes(const TelescopeSystem& tel, const linear::Equilibrium& eq,
+                                  const linear::MechanicalModel& mech);
 
 class Run {
 public:

@@ -80,7 +80,7 @@ def test_save_and_load_run(tmp_path, mini_case_file):
     r = boresight.run(mini_case_file)
     d = tmp_path / "runs" / "one"
     assert r.save(d) == str(d)
-    assert sorted(os.listdir(d)) == ["case.resolved.yaml", "summary.json", "timeseries.h5"]
+    assert sorted(os.listdir(d)) == ["case.resolved.yaml", "psd.csv", "summary.json", "timeseries.h5"]
     assert sorted(os.listdir(d.parent)) == ["one"]  # no partial or old directory left
     back = boresight.load_run(d)
     assert back.summary == json.loads((d / "summary.json").read_text())
