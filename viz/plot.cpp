@@ -111,6 +111,7 @@ void writeFigure(const Figure& fig, const std::string& basePath) {
             if (!pn.y2Label.empty()) gp << "set y2label " << quote(pn.y2Label) << "\nset y2tics\nset ytics nomirror\n";
             if (pn.logX) gp << "set logscale x\nset mxtics 10\n";
             if (pn.logY) gp << "set logscale y\n";
+            if (!pn.yFormat.empty()) gp << "set format y " << quote(pn.yFormat) << "\n";
             if (pn.topHeadroom > 0 && !pn.yRange) gp << "set offsets 0, 0, graph " << num(pn.topHeadroom) << ", 0\n";
             if (pn.xRange) gp << "set xrange [" << num(pn.xRange->first) << ":" << num(pn.xRange->second) << "]\n";
             if (pn.yRange) gp << "set yrange [" << num(pn.yRange->first) << ":" << num(pn.yRange->second) << "]\n";

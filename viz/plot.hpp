@@ -35,6 +35,7 @@ struct Panel {
     std::string title;
     std::string xLabel, yLabel, y2Label;   // include units, e.g. "frequency [Hz]"
     bool logX = false, logY = false;
+    std::string yFormat;                   // gnuplot tic format of y, e.g. "10^{%L}"; "" = gnuplot's choice
     std::optional<std::pair<double, double>> xRange, yRange;
     bool equalAxes = false;                // 1:1 aspect (sky patterns)
     std::vector<Series> series;

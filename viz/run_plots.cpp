@@ -125,6 +125,7 @@ void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const
         p.yLabel = "PSD [arcsec^2/Hz]";
         p.y2Label = "cumulative RMS [arcsec]";
         p.logX = p.logY = true;
+        p.yFormat = "10^{%L}";
         p.xRange = std::make_pair(sp.freqHz[1], fTop);
         for (int k = 0; k < 3; ++k) {
             const int c = 2 * k + ax;   // pe_xel, pe_el, ctrl_xel, ctrl_el, res_xel, res_el

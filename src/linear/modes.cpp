@@ -81,6 +81,21 @@ std::vector<BodyMotion> modeShapeMotions(const BuiltSystem& sys, const SimTK::St
     return out;
 }
 
+ModeShapeDescription describeModeShape(const BuiltSystem& sys, const SimTK::State& s,
+                                       const Eigen::VectorXd& shape) {
+    ModeShapeDescription d;
+    d.energyShare = kineticEnergyShares(sys, s, shape);
+    auto best = std::max_element(d.energyShare.begin(), d.energyShare.end(),
+                                 [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (best == d.energyShare.end()) return d;
+    d.dominantPart = best->first;
+    SimTK::State sv = s;
+    for (int i = 0; i < sv.getNU(); ++i) sv.updU()[i] = shape(i);
+    sys.system.realize(sv, SimTK::Stage::Velocity);
+    d.label = describeMotion(sys, sv, best->first);
+    return d;
+}
+
 double massWeightedMac(const Eigen::MatrixXd& M, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     const double ab = a.dot(M * b), aa = a.dot(M * a), bb = b.dot(M * b);
     if (aa <= 0 || bb <= 0) return 0.0;
@@ -154,16 +169,10 @@ ModalResult calcModes(const BuiltSystem& sys, Equilibrium equilibrium, Mechanica
         mode.dampingRatio = w > 0 ? phi.dot(D * phi) / (2 * w * modalMass) : 0.0;
         mode.shape = Eigen::VectorXd::Zero(n);
         for (int i = 0; i < m; ++i) mode.shape(r.activeDofs[i]) = phi(i);
-        mode.energyShare = kineticEnergyShares(sys, r.equilibrium.state, mode.shape);
-        auto best = std::max_element(mode.energyShare.begin(), mode.energyShare.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
-        if (best != mode.energyShare.end()) {
-            mode.dominantPart = best->first;
-            SimTK::State sv = r.equilibrium.state;
-            for (int i = 0; i < n; ++i) sv.updU()[i] = mode.shape(i);
-            sys.system.realize(sv, SimTK::Stage::Velocity);
-            mode.label = describeMotion(sys, sv, best->first);
-        }
+        ModeShapeDescription d = describeModeShape(sys, r.equilibrium.state, mode.shape);
+        mode.energyShare = std::move(d.energyShare);
+        mode.dominantPart = std::move(d.dominantPart);
+        mode.label = std::move(d.label);
         r.modes.push_back(std::move(mode));
     }
     return r;

@@ -48,6 +48,16 @@ ModalResult computeModes(const model::BuiltSystem& sys, const ModalOptions& opti
 ModalResult calcModes(const model::BuiltSystem& sys, Equilibrium equilibrium, MechanicalModel mechanics,
                       DriveCondition drives);
 
+/// What a mode shape (u-space, nu) moves: the kinetic-energy share of every
+/// part, the part with the largest share and its dominant motion, e.g.
+/// "m2_hub rotation about z (site)" (`boresight modes` column "part and motion").
+struct ModeShapeDescription {
+    std::map<std::string, double> energyShare;
+    std::string dominantPart, label;
+};
+ModeShapeDescription describeModeShape(const model::BuiltSystem& sys, const SimTK::State& s,
+                                       const Eigen::VectorXd& shape);
+
 /// Motion of one body in a mode shape: displacement of its mass centre and its
 /// rotation, in the site frame, for the shape scaled so that the largest of
 /// the mass-centre displacements and 10 m x the rotations over all bodies is

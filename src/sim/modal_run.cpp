@@ -8,7 +8,9 @@
 
 #include "src/common/error.hpp"
 #include "src/linear/mechanics.hpp"
+#include "src/linear/modes.hpp"
 #include "src/linear/servo_model.hpp"
+#include "src/sim/contributions.hpp"
 #include "src/sim/run_recorder.hpp"
 #include "wind/frozen_aero.hpp"
 
@@ -59,6 +61,7 @@ Eigen::MatrixXd aeroDamping(const wind::FrozenAeroLoads& aero, const wind::WindF
 
 struct ModalModel {
     linear::Equilibrium eq;                  // the run's start (its forces at t = 0)
+    linear::Equilibrium lin;                 // the structure alone there (structureAlone)
     std::unique_ptr<wind::FrozenAeroLoads> aero;
     Eigen::VectorXd aeroLoads0;              // frozen loads at t = 0 (the equilibrium includes them)
     int windInput = -1;                      // first held input of the wind stations
@@ -79,7 +82,8 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
     const linear::AxisPose pose{startCmd.position[0], startCmd.position[1]};
     // The structure alone (no run bound: no drive torque, wind or torque
     // step) at that configuration, for the linearisation.
-    const linear::Equilibrium lin = structureAlone(tel, mm.eq);
+    mm.lin = structureAlone(tel, mm.eq);
+    const linear::Equilibrium& lin = mm.lin;
     const linear::MechanicalModel mech = linear::linearizeMechanics(sys, lin.state);
     try {
         result.modes = calcRunModes(tel, lin, mech);
@@ -157,10 +161,103 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
     return mm;
 }
 
+/// Splits each statistics sample into the parts of contributions.hpp: per
+/// retained mode c_i eta_i + c'_i eta_i' of the four outputs the channels
+/// are made of (los.xel, los.el, az and el encoder), the static correction
+/// (the rest of the plant's outputs: its feedthrough of the held inputs and
+/// drive torques), and the command (what is left: y0 and the command terms).
+class ContributionSplitter {
+public:
+    ContributionSplitter(const ModalModel& mm)
+        : m_(mm.discrete.modes), acc_(m_ + 2), part_(static_cast<std::size_t>((m_ + 2) * kSpectrumChannels)) {
+        rows_ = {mm.losXel, mm.losEl, mm.encAz, mm.encEl};
+        C_.resize(4, 2 * m_);
+        for (int r = 0; r < 4; ++r) C_.row(r) = mm.discrete.Cx.row(rows_[r]);
+    }
+    /// One sample: modal state x, plant outputs y (perturbations), the
+    /// channel totals as recorded, cos of the commanded elevation.
+    void add(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const double* total, double cosEl) {
+        constexpr int C = kSpectrumChannels;
+        double modal[4] = {0, 0, 0, 0};
+        for (int i = 0; i < m_; ++i) {
+            double q[4];
+            for (int r = 0; r < 4; ++r) {
+                q[r] = C_(r, 2 * i) * x(2 * i) + C_(r, 2 * i + 1) * x(2 * i + 1);
+                modal[r] += q[r];
+            }
+            fill(&part_[static_cast<std::size_t>(i * C)], q, cosEl);
+        }
+        double st[4];
+        for (int r = 0; r < 4; ++r) st[r] = y(rows_[r]) - modal[r];
+        fill(&part_[static_cast<std::size_t>(m_ * C)], st, cosEl);
+        double* cmd = &part_[static_cast<std::size_t>((m_ + 1) * C)];
+        for (int c = 0; c < C; ++c) {
+            double rest = total[c];
+            for (int j = 0; j <= m_; ++j) rest -= part_[static_cast<std::size_t>(j * C + c)];
+            cmd[c] = rest;
+        }
+        acc_.add(part_.data(), total);
+    }
+    const ContributionAccumulator& accumulator() const { return acc_; }
+
+private:
+    /// The six channels from (los.xel, los.el, az encoder, el encoder) parts.
+    static void fill(double* out, const double* q, double cosEl) {
+        const double ctrlXel = q[2] * cosEl, ctrlEl = q[3];
+        out[0] = q[0];
+        out[1] = q[1];
+        out[2] = ctrlXel;
+        out[3] = ctrlEl;
+        out[4] = q[0] - ctrlXel;
+        out[5] = q[1] - ctrlEl;
+    }
+    int m_;
+    ContributionAccumulator acc_;
+    std::vector<double> part_;
+    std::array<int, 4> rows_{};
+    Eigen::MatrixXd C_;
+};
+
+void fillContributions(const ModalModel& mm, const model::BuiltSystem& sys, const ContributionAccumulator& acc,
+                       Contributions& out) {
+    constexpr int C = kSpectrumChannels;
+    const int m = mm.discrete.modes;
+    out = Contributions();
+    out.samples = acc.samples();
+    for (int c = 0; c < C; ++c) out.variance[c] = acc.variance(c);
+    for (int j = 0; j < m + 2; ++j) {
+        ContributionPart part;
+        if (j < m) {
+            const double f = mm.modal.frequencyHz(j);
+            part.kind = mm.modal.rigidBody[static_cast<std::size_t>(j)] || std::abs(f) < kAxisModeHz ? PartKind::Axis
+                                                                                                   : PartKind::Mode;
+            part.mode = j;
+            part.frequencyHz = f;
+            const double w2 = mm.modal.omega2(j);
+            part.dampingRatio = w2 > 0 ? mm.modal.damping(j) / (2 * std::sqrt(w2)) : 0.0;
+            const linear::ModeShapeDescription d = linear::describeModeShape(sys, mm.lin.state, mm.modal.Phi.col(j));
+            part.dominantPart = d.dominantPart;
+            part.motion = d.label;
+        } else {
+            part.kind = j == m ? PartKind::StaticCorrection : PartKind::Command;
+        }
+        for (int c = 0; c < C; ++c) {
+            part.share[c] = acc.share(j, c);
+            part.ownShare[c] = acc.ownShare(j, c);
+            out.sumOwnShares[c] += part.ownShare[c];
+        }
+        out.parts.push_back(std::move(part));
+    }
+    std::stable_sort(out.parts.begin(), out.parts.begin() + m, [](const ContributionPart& a, const ContributionPart& b) {
+        return a.frequencyHz < b.frequencyHz;
+    });
+}
+
 }  // namespace
 
-RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress) {
+RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress, Contributions* contributions) {
     const auto wall0 = std::chrono::steady_clock::now();
+    if (contributions) *contributions = Contributions();
     if (p.scan)
         throw InputError(p.spec.file, "solver",
                          "the modal solver is linear about one pose; scan cases run with the nonlinear solver");
@@ -217,6 +314,8 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
     }
 
     linear::DrivenModalStepper stepper(mm.discrete);
+    std::unique_ptr<ContributionSplitter> splitter;
+    if (contributions) splitter = std::make_unique<ContributionSplitter>(mm);
     const Eigen::VectorXd& y = stepper.getOutputs();
     const int nHeld = static_cast<int>(mm.discrete.heldInputs.size());
     Eigen::VectorXd held = Eigen::VectorXd::Zero(nHeld), command = Eigen::VectorXd::Zero(2);
@@ -291,6 +390,14 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
         if (!y.allFinite()) why = "the modal state is not finite";
         else why = RunRecorder::runawayReason(v);
         recorder.record(k, v, !why.empty());
+        if (splitter && why.empty() && t >= p.spec.settlingS - 1e-9 * T) {
+            // The channels exactly as the recorder forms them.
+            const double cosEl = std::cos(v.cmd.position[1]);
+            const double ctrlXel = (v.encoder[0] - v.cmd.position[0]) * cosEl, ctrlEl = v.encoder[1] - v.cmd.position[1];
+            const double total[kSpectrumChannels] = {v.pe.xel, v.pe.el, ctrlXel, ctrlEl, v.pe.xel - ctrlXel,
+                                                     v.pe.el - ctrlEl};
+            splitter->add(stepper.getState(), y, total, cosEl);
+        }
         if (recorder.wantsFrame(k)) {
             stepper.calcPositions(positions);
             qFrame = q0;
@@ -334,6 +441,7 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress)
         result.status = RunStatus::Diverged;
         result.error = divergence;
     }
+    if (contributions && divergence.empty()) fillContributions(mm, sys, splitter->accumulator(), *contributions);
     result.wallS = secondsSince(wall0);
     return recorder.finish();
 }

@@ -18,9 +18,15 @@
 
 namespace boresight::sim {
 
+struct Contributions;
+
 /// Run a prepared case (spec.solver may be anything) with the modal solver.
 /// InputError for a scan (prepareCase refuses those already) or a model
 /// without both drives; numerical failures come back as a diverged result.
-RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress = {});
+/// With `contributions`, also the per-mode decomposition of the variance of
+/// the statistics channels over the statistics window (contributions.hpp;
+/// left with no parts if the run diverges).
+RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress = {},
+                        Contributions* contributions = nullptr);
 
 }  // namespace boresight::sim
