@@ -111,6 +111,12 @@ void writeFigure(const Figure& fig, const std::string& basePath) {
             if (!pn.y2Label.empty()) gp << "set y2label " << quote(pn.y2Label) << "\nset y2tics\nset ytics nomirror\n";
             if (pn.logX) gp << "set logscale x\nset mxtics 10\n";
             if (pn.logY) gp << "set logscale y\n";
+            if (!pn.yTicLabels.empty()) {
+                gp << "set ytics (";
+                for (std::size_t t = 0; t < pn.yTicLabels.size(); ++t)
+                    gp << (t ? ", " : "") << quote(pn.yTicLabels[t].second) << " " << num(pn.yTicLabels[t].first);
+                gp << ")\nset grid noytics\n";
+            }
             if (!pn.yFormat.empty()) gp << "set format y " << quote(pn.yFormat) << "\n";
             if (pn.topHeadroom > 0 && !pn.yRange) gp << "set offsets 0, 0, graph " << num(pn.topHeadroom) << ", 0\n";
             if (pn.xRange) gp << "set xrange [" << num(pn.xRange->first) << ":" << num(pn.xRange->second) << "]\n";
@@ -161,6 +167,10 @@ void writeFigure(const Figure& fig, const std::string& basePath) {
                     case SeriesStyle::ErrorBars:
                         gp << " using 1:2:3:4" << axes << " with yerrorlines lw " << lw << dt << " pt 7 ps 0.8 lc rgb '"
                            << color << "'";
+                        break;
+                    case SeriesStyle::HorizontalBars:
+                        gp << " using (0.5*$1):2:($1<0?$1:0):($1<0?0:$1):($2-0.16):($2+0.16)" << axes
+                           << " with boxxyerror fs solid 0.7 noborder lc rgb '" << color << "'";
                         break;
                     case SeriesStyle::Band:
                         gp << " using 1:3:4" << axes << " with filledcurves fs transparent solid 0.2 noborder lc rgb '"

@@ -10,7 +10,8 @@
 
 namespace boresight::viz {
 
-enum class SeriesStyle { Lines, Points, LinesPoints, ErrorBars, Band };
+/// HorizontalBars: a bar from x = 0 to x at height y (tornado charts).
+enum class SeriesStyle { Lines, Points, LinesPoints, ErrorBars, Band, HorizontalBars };
 
 /// One curve. For ErrorBars and Band, yLow/yHigh give the spread around y.
 struct Series {
@@ -35,6 +36,7 @@ struct Panel {
     std::string title;
     std::string xLabel, yLabel, y2Label;   // include units, e.g. "frequency [Hz]"
     bool logX = false, logY = false;
+    std::vector<std::pair<double, std::string>> yTicLabels;   // named y tics (replace the numbers)
     std::string yFormat;                   // gnuplot tic format of y, e.g. "10^{%L}"; "" = gnuplot's choice
     std::optional<std::pair<double, double>> xRange, yRange;
     bool equalAxes = false;                // 1:1 aspect (sky patterns)

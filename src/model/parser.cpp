@@ -19,6 +19,8 @@
 
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
+#include "src/common/number.hpp"
 #include "src/common/input_file.hpp"
 #include "src/model/craig_bampton.hpp"
 #include "src/model/xml_util.hpp"
@@ -162,6 +164,29 @@ void applyOverrides(Doc& doc, TiXmlElement* root, const std::vector<Override>& o
                 throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")", "override '" + ov.path + "'",
                                  "element " + xml::describe(el) + " has no child path matching the override");
             for (TiXmlElement* target : targets) {
+                if (ov.scale) {
+                    // Every number of the attribute (one, or a list such as "5e8 3e8 3e8 ...").
+                    const char* old = target->Attribute(attr.c_str());
+                    std::istringstream words(old ? old : "");
+                    std::string word, scaled;
+                    bool numbers = old != nullptr;
+                    int count = 0;
+                    while (numbers && words >> word) {
+                        double v = 0;
+                        numbers = parseDecimal(word, v) == NumberText::Finite;
+                        scaled += (count++ ? " " : "") + formatShortest(v * ov.factor);
+                    }
+                    if (!numbers || count == 0)
+                        throw InputError(ov.origin.empty() ? doc.file : ov.origin + " (model " + doc.file + ")",
+                                         "override '" + ov.path + "*=" + ov.value + "'",
+                                         "element " + xml::describe(target) +
+                                             (old ? " has attribute '" + attr + "' = '" + old + "', not a number to scale"
+                                                  : " has no attribute '" + attr + "' to scale"));
+                    target->SetAttribute(attr, scaled);
+                    doc.overridden[{target, attr}] = {ov.origin.empty() ? doc.file : ov.origin,
+                                                     ov.path + "*=" + ov.value};
+                    continue;
+                }
                 target->SetAttribute(attr, ov.value);
                 doc.overridden[{target, attr}] = {ov.origin.empty() ? doc.file : ov.origin, ov.path + "=" + ov.value};
             }
@@ -1078,6 +1103,12 @@ Override parseOverride(const std::string& text, const std::string& origin) {
         text.find('@') > eq)
         throw InputError(origin, "override '" + text + "'",
                          "expected ELEMENT[NAME]/...@ATTRIBUTE=VALUE, e.g. bs:beam[leg_*]/section@area=0.05");
+    if (text[eq - 1] == '*') {
+        Override o{text.substr(0, eq - 1), text.substr(eq + 1), origin, true, 1.0};
+        if (parseDecimal(o.value, o.factor) != NumberText::Finite)
+            throw InputError(origin, "override '" + text + "'", "the factor after *= must be a finite number");
+        return o;
+    }
     return {text.substr(0, eq), text.substr(eq + 1), origin};
 }
 

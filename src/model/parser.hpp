@@ -19,13 +19,18 @@ enum class MissingMeshPolicy {
 /// before parsing: `ELEMENT[NAME]/CHILD/...@ATTRIBUTE=VALUE`, e.g.
 /// `bs:beam[leg_*]/section@area=0.05` or `link[bus]/inertial/mass@value=2e6`.
 /// NAME may use * and ? wildcards; every match is changed; no match is an error.
+/// `PATH*=FACTOR` scales the attribute's number(s) instead (sensitivities):
+/// every matched attribute must hold a number.
 struct Override {
     std::string path;   // ELEMENT[NAME]/...@ATTRIBUTE
     std::string value;
     std::string origin;  // where it was written ("case.yaml: overrides[0]", "--set"), for messages
+    bool scale = false;  // PATH*=FACTOR: value is the factor
+    double factor = 1;
 };
 
-/// Parse "PATH=VALUE"; throws InputError naming `origin` if malformed.
+/// Parse "PATH=VALUE" or "PATH*=FACTOR" (FACTOR a finite decimal number);
+/// throws InputError naming `origin` if malformed.
 Override parseOverride(const std::string& text, const std::string& origin);
 
 enum class InertiaCheck {

@@ -1,0 +1,86 @@
+// boresight sensitivity: elasticities of a case's pointing error to model
+// parameters, ranked, with a tornado chart.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "src/cli/output_checks.hpp"
+#include "src/cli/registry.hpp"
+#include "src/common/atomic_file.hpp"
+#include "src/common/error.hpp"
+#include "src/common/number.hpp"
+#include "src/sim/sensitivity.hpp"
+#include "viz/sensitivity_plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace boresight::cli {
+namespace {
+
+struct SensitivityArgs {
+    std::string casePath, out, step = "10%", solver = "modal";
+    std::vector<std::string> params;
+    double duration = 0;
+    bool durationGiven = false, quiet = false;
+};
+
+double parseStep(const std::string& text) {
+    std::string t = text;
+    const bool percent = !t.empty() && t.back() == '%';
+    if (percent) t.pop_back();
+    double v = 0;
+    if (parseDecimal(t, v) != NumberText::Finite)
+        throw InputError("", "--step", "expected a relative step such as 10% or 0.1, got '" + text + "'");
+    return percent ? v / 100 : v;
+}
+
+void run(const SensitivityArgs& a) {
+    const sim::CaseSpec c = sim::loadCase(a.casePath);
+    sim::SensitivityOptions o;
+    o.params = a.params;
+    o.step = parseStep(a.step);
+    if (!sim::parseSolverName(a.solver, o.solver))
+        throw InputError("", "--solver", "must be nonlinear or modal, got '" + a.solver + "'");
+    if (a.durationGiven) {
+        checkDurationOption(a.duration);
+        o.durationS = a.duration;
+    }
+    checkOutputLocation(a.out, "--out", OutputKind::Folder);
+    const sim::SensitivityResult r = sim::calcSensitivity(c, o, [&](int k, int n, const std::string& what) {
+        if (!a.quiet) std::cerr << "boresight: run " << k << "/" << n << ": " << what << "\n";
+    });
+    fs::create_directories(a.out);
+    const std::string md = sim::sensitivityMarkdown(r);
+    writeFileAtomic(fs::path(a.out) / "sensitivity.json", sim::sensitivityJson(r).dump(2) + "\n");
+    writeFileAtomic(fs::path(a.out) / "sensitivity.md", md);
+    viz::writeTornadoPlot(r, (fs::path(a.out) / "sensitivity").string());
+    std::cout << md << std::flush;
+}
+
+CommandRegistrar reg(46, [](CLI::App& app) {
+    auto args = std::make_shared<SensitivityArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "sensitivity",
+        "Which parameter buys the most pointing: the case run as it is and with each --param scaled by 1 -+ --step "
+        "(through the model's overrides, PATH*=FACTOR), the elasticity d ln(PE) / d ln(p) of the dynamic PE, "
+        "control and residual (XEL, EL) by central difference, ranked. Writes sensitivity.json, sensitivity.md and "
+        "the tornado chart sensitivity.png to --out. docs/case-format.md, \"Sensitivities\".");
+    cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
+    cmd->add_option("--param", args->params,
+                    "Model parameter as an override path of a numeric attribute, e.g. 'bs:beam[leg_*]/section@iz' "
+                    "(repeatable; every element the path matches is scaled)")
+        ->required();
+    cmd->add_option("--step", args->step, "Relative step, e.g. 10% (default) or 0.05");
+    cmd->add_option("--solver", args->solver, "modal (default; tracking cases) or nonlinear");
+    CLI::Option* duration =
+        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0)");
+    cmd->add_option("--out", args->out, "Output folder (created)")->required();
+    cmd->add_flag("--quiet", args->quiet, "No progress lines");
+    cmd->callback([args, duration]() {
+        args->durationGiven = duration->count() > 0;
+        run(*args);
+    });
+});
+
+}  // namespace
+}  // namespace boresight::cli
