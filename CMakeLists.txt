@@ -21,8 +21,8 @@ option(BORESIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(BORESIGHT_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 # Precompiled headers (Simbody, Eigen, nlohmann/json, yaml-cpp, the standard
 # library) for every target: about a third less compile time. Used by the
-# sanitizer build (scripts/sanitize.sh); off by default because ccache does
-# not cache translation units that use a precompiled header.
+# sanitizer build (scripts/sanitize.sh); off by default because ccache caches
+# translation units that use one only with its pch sloppiness settings.
 option(BORESIGHT_PCH "Precompile the heavy third-party headers for every target" OFF)
 
 # --- Python module (python/, docs/python.md) ---
