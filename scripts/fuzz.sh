@@ -48,19 +48,28 @@ seed() {
   esac
 }
 
-status=0
-for t in "${targets[@]}"; do
-  seed "$t"
-  mkdir -p "$build/findings/$t"
-  log="$build/findings/$t/fuzz.log"
+# FUZZ_PARALLEL: targets fuzzed at once (default 1; each uses one core).
+parallel=${FUZZ_PARALLEL:-1}
+[[ $parallel =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_PARALLEL must be a whole number >= 1 (got '$parallel')" >&2; exit 2; }
+
+# One target: its exit status in $build/findings/<target>/status.
+fuzz_one() {
+  local t=$1 rc=0
+  (cd "$build/findings/$t" && TMPDIR=/tmp "../../fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 \
+     -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "../../corpus/$t" >"fuzz.log" 2>&1) || rc=$?
+  echo $rc > "$build/findings/$t/status"
+}
+
+# Report one target, in the order given: statistics, or the finding and its
+# reproducer, so that a CI log is enough to replay it
+# (base64 -d > FILE; build-fuzz/fuzz/fuzz_<target> FILE).
+report() {
+  local t=$1 log="$build/findings/$1/fuzz.log"
   echo "fuzz_$t: ${seconds} s"
-  if ! (cd "$build/findings/$t" && TMPDIR=/tmp "../../fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 \
-          -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 "../../corpus/$t" >"fuzz.log" 2>&1); then
+  if [[ $(cat "$build/findings/$t/status") != 0 ]]; then
     status=1
     echo "fuzz_$t: FINDING; reproducer(s) in $build/findings/$t:"
     grep -E 'ERROR|runtime error|uncaught|SUMMARY' "$log" | head -20 || true
-    # The reproducer itself, so that a CI log is enough to replay the finding:
-    # base64 -d > FILE; build-fuzz/fuzz/fuzz_<target> FILE
     for r in "$build/findings/$t"/{crash,leak,timeout,oom}-*; do
       [[ -f $r ]] || continue
       echo "--- reproducer $r ($(stat -c %s "$r") bytes), base64 of the first 8 KiB:"
@@ -68,5 +77,18 @@ for t in "${targets[@]}"; do
     done
   fi
   grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec|^stat::peak_rss_mb' "$log" | sed "s/^/fuzz_$t: /" || true
+}
+
+status=0
+for ((i = 0; i < ${#targets[@]}; i += parallel)); do
+  batch=("${targets[@]:i:parallel}")
+  for t in "${batch[@]}"; do
+    seed "$t"
+    mkdir -p "$build/findings/$t"
+    rm -f "$build/findings/$t/status"
+    fuzz_one "$t" &
+  done
+  wait
+  for t in "${batch[@]}"; do report "$t"; done
 done
 exit $status

@@ -59,6 +59,6 @@ ctest --test-dir $build --output-on-failure -j "$jobs" --timeout 1500
 
 if [[ $fuzz_seconds -gt 0 ]]; then
   stage "fuzz targets, ${fuzz_seconds} s each"
-  FUZZ_BUILD_DIR=$build FUZZ_NO_BUILD=1 scripts/fuzz.sh "$fuzz_seconds"
+  FUZZ_BUILD_DIR=$build FUZZ_NO_BUILD=1 FUZZ_PARALLEL=$jobs scripts/fuzz.sh "$fuzz_seconds"
 fi
 stage "done"
