@@ -51,8 +51,9 @@ stage "tests under the sanitizers"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # Third-party once-per-process allocations (Open MPI, Mesa): scripts/lsan.supp.
-# Open MPI and Mesa unload their plugins at exit, which leaves their frames
-# without a module name; keeping the plugins loaded lets the suppressions match.
+# Plugins unloaded at exit leave their frames without a module name; Open MPI
+# can be told to keep its plugins loaded, so that its suppressions match (Mesa
+# cannot: its reports in the rendering tests of --full stay; docs/reliability.md).
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}
 export OMPI_MCA_mca_base_component_disable_dlclose=1
 ctest --test-dir $build --output-on-failure -j "$jobs" --timeout 1500
