@@ -989,11 +989,14 @@ private:
         j->drive = d;
     }
 
-    OpticalFrameSpec parseOpticalFrame(const TiXmlElement* el, const std::vector<std::string>& extraAttrs) {
+    OpticalFrameSpec parseOpticalFrame(const TiXmlElement* el, const std::vector<std::string>& extraAttrs,
+                                       const std::vector<std::string>& extraChildren = {}) {
         std::vector<std::string> allowed = {"link"};
         allowed.insert(allowed.end(), extraAttrs.begin(), extraAttrs.end());
         xml::checkAttributes(doc_, el, allowed);
-        xml::checkChildren(doc_, el, {"origin"});
+        std::vector<std::string> children = {"origin"};
+        children.insert(children.end(), extraChildren.begin(), extraChildren.end());
+        xml::checkChildren(doc_, el, children);
         OpticalFrameSpec f;
         f.line = el->Row();
         f.link = xml::requireString(doc_, el, "link");
@@ -1089,10 +1092,30 @@ private:
         o.line = el->Row();
         o.spacing = xml::optNumber(doc_, el, "spacing", 0.0);
         const TiXmlElement* m1 = xml::requireChild(doc_, el, "m1");
-        o.m1 = parseOpticalFrame(m1, {"focal_length", "conic", "diameter"});
+        o.m1 = parseOpticalFrame(m1, {"focal_length", "conic", "diameter"}, {"surface"});
         o.m1FocalLength = xml::requireNumber(doc_, m1, "focal_length");
         o.m1Conic = xml::optNumber(doc_, m1, "conic", -1.0);
         o.m1Diameter = xml::requireNumber(doc_, m1, "diameter");
+        if (const TiXmlElement* sf = xml::child(m1, "surface")) {
+            if (sf->NextSiblingElement("surface")) xml::fail(doc_, sf->NextSiblingElement("surface"), "second <surface> in <m1>");
+            xml::checkAttributes(doc_, sf, {"superelement", "outputs", "weighting", "taper_k"});
+            xml::checkChildren(doc_, sf, {});
+            ReflectorSurfaceSpec& r = o.m1Surface;
+            r.present = true;
+            r.line = sf->Row();
+            r.superelement = xml::requireString(doc_, sf, "superelement");
+            if (xml::hasAttr(sf, "outputs")) r.outputs = xml::requireString(doc_, sf, "outputs");
+            if (xml::hasAttr(sf, "weighting")) {
+                const std::string w = xml::requireString(doc_, sf, "weighting");
+                if (w != "area" && w != "equal")
+                    xml::fail(doc_, sf, "weighting=\"" + w + "\": expected \"area\" or \"equal\"");
+                r.areaWeights = w == "area";
+            }
+            r.taperK = xml::optNumber(doc_, sf, "taper_k", 0.36);
+            if (!(r.taperK >= 0 && r.taperK <= 1))
+                xml::fail(doc_, sf, "taper_k must lie in [0, 1] (about 0.36 for a typical edge taper)");
+            if (!(o.m1Diameter > 0)) xml::fail(doc_, m1, "diameter must be positive with a <surface>");
+        }
         const TiXmlElement* m2 = xml::requireChild(doc_, el, "m2");
         o.m2 = parseOpticalFrame(m2, {"conic", "diameter"});
         o.m2ConicGiven = xml::hasAttr(m2, "conic");

@@ -145,6 +145,18 @@ struct OpticalFrameSpec {
     int line = 0;
 };
 
+/// <surface> of <m1>: the deformed reflector, given by output points of a
+/// superelement whose reference link carries M1 (docs/model-format.md,
+/// bs:optics; docs/pointing.md, best-fit paraboloid).
+struct ReflectorSurfaceSpec {
+    bool present = false;
+    std::string superelement;
+    std::string outputs = "*";       // wildcard pattern over the superelement's output point names
+    bool areaWeights = true;         // weighting="area" (aperture cell area) or "equal"
+    double taperK = 0.36;            // k of the beam deviation factor (illumination taper)
+    int line = 0;
+};
+
 /// Two-mirror (Cassegrain / Ritchey-Chretien) optics with optional flat folds.
 /// Each mirror's vertex frame has +z along its optical axis, towards the sky
 /// for M1 and towards M1 for M2. The receiver frame's origin is the focal
@@ -156,6 +168,7 @@ struct OpticsSpec {
     double m1FocalLength = 0;        // m
     double m1Conic = -1.0;
     double m1Diameter = 0;           // m (drawing, stop size)
+    ReflectorSurfaceSpec m1Surface;  // optional: deformed M1 from a superelement
     double m2Conic = 0;              // 0: derive the classical Cassegrain value
     bool m2ConicGiven = false;
     double m2Diameter = 0;

@@ -1,5 +1,7 @@
 #include "src/pointing/optics.hpp"
 
+#include <fnmatch.h>
+
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -15,6 +17,11 @@ using SimTK::Transform;
 using SimTK::Vec3;
 
 namespace {
+
+/// Most distance along the axis of an M1 surface point from the nominal
+/// paraboloid, as a fraction of the diameter (support nodes sit behind the
+/// panels; more than this is a frame error).
+constexpr double kSurfacePointTolerance = 0.05;
 
 Surface makeSurface(const model::BuiltSystem& sys, const model::OpticalFrameSpec& f) {
     Surface s;
@@ -85,9 +92,23 @@ struct SurfacesNow {
     const Transform* end() const { return foldPoses.data() + foldCount; }
 };
 
+/// BFP parameters of the deformed M1 (zero without a surface); no allocation.
+ParaboloidParameters m1FitParameters(const model::BuiltSystem& sys, const Optics& o, const SimTK::State& s) {
+    ParaboloidParameters b = ParaboloidParameters::Zero();
+    if (!o.m1Surface.present) return b;
+    const model::SuperelementInfo& se = sys.superelements[o.m1Surface.superelement];
+    for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
+        const double zeta = se.realisation.modes[j].scale * sys.matter.getMobilizedBody(se.modeBodies[j]).getOneQ(s, 0);
+        b += o.m1Surface.fitPerMode.col(static_cast<int>(j)) * zeta;
+    }
+    return b;
+}
+
 SurfacesNow posesAt(const model::BuiltSystem& sys, const Optics& o, const SimTK::State& s) {
     SurfacesNow n;
     n.m1 = surfacePose(sys, o.m1, s);
+    if (o.m1Surface.present)
+        n.m1 = n.m1 * chiefRayEquivalentMotion(toMotion(m1FitParameters(sys, o, s)), o.m1FocalLength, o.m1Surface.bdf);
     n.m2 = surfacePose(sys, o.m2, s);
     for (const auto& f : o.folds) n.foldPoses[n.foldCount++] = surfacePose(sys, f, s);
     n.receiver = sys.matter.getMobilizedBody(o.receiverBody).getBodyTransform(s) * o.p_BR;
@@ -112,7 +133,110 @@ bool traceToM1(const Optics& o, const SurfacesNow& g, const Vec3& d0, Ray& out, 
     return true;
 }
 
+/// Resolve <m1><surface>: points, weights, the fit and its per-mode matrix.
+ReflectorSurface resolveSurface(const model::BuiltSystem& sys, const model::OpticsSpec& os,
+                                const std::string& file) {
+    const model::ReflectorSurfaceSpec& rs = os.m1Surface;
+    const std::string where = "line " + std::to_string(rs.line) + ": <m1><surface superelement=\"" +
+                              rs.superelement + "\">";
+    ReflectorSurface r;
+    r.present = true;
+    r.superelement = sys.superelements.size();
+    for (std::size_t i = 0; i < sys.superelements.size() && r.superelement == sys.superelements.size(); ++i)
+        if (sys.superelements[i].name == rs.superelement) r.superelement = i;
+    if (r.superelement == sys.superelements.size()) {
+        std::string known;
+        for (const model::SuperelementInfo& se : sys.superelements) known += (known.empty() ? "" : ", ") + se.name;
+        throw InputError(file, where,
+                         "no superelement named '" + rs.superelement + "'" +
+                             (known.empty() ? " (the model has none)" : " (known: " + known + ")"));
+    }
+    const model::SuperelementInfo& se = sys.superelements[r.superelement];
+    if (se.link != os.m1.link)
+        throw InputError(file, where,
+                         "the superelement's reference link is '" + se.link + "' but M1 is on link '" + os.m1.link +
+                             "': the surface must deform relative to the frame that carries M1's vertex");
+    const Transform X_SF = ~os.m1.X_LS * se.X_LF;  // F (interface frame) in M1's vertex frame S
+    const double f = os.m1FocalLength, D = os.m1Diameter;
+    std::vector<Vec3> points;
+    for (std::size_t k = 0; k < se.realisation.outputNames.size(); ++k) {
+        const std::string& name = se.realisation.outputNames[k];
+        if (fnmatch(rs.outputs.c_str(), name.c_str(), 0) != 0) continue;
+        const Vec3 p = X_SF * se.realisation.outputPositions_F[k];
+        const double rr = p[0] * p[0] + p[1] * p[1];
+        if (std::sqrt(rr) > 0.5 * D * (1 + 1e-9))
+            throw InputError(file, where,
+                             "output point '" + name + "' lies " + formatGeneral(std::sqrt(rr)) +
+                                 " m from M1's axis, outside the aperture (diameter " + formatGeneral(D) + " m)");
+        const double zNominal = rr / (4 * f);
+        if (std::abs(p[2] - zNominal) > kSurfacePointTolerance * D)
+            throw InputError(file, where,
+                             "output point '" + name + "' lies " + formatGeneral(p[2] - zNominal) +
+                                 " m off M1's nominal surface along the axis (more than " +
+                                 formatGeneral(kSurfacePointTolerance * D) +
+                                 " m): is the superelement's frame the one M1's <origin> is given in?");
+        r.outputs.push_back(static_cast<int>(k));
+        r.names.push_back(name);
+        points.push_back(Vec3(p[0], p[1], zNominal));  // projected along the axis onto the surface
+    }
+    if (r.outputs.empty())
+        throw InputError(file, where, "no output point of superelement '" + se.name + "' matches outputs=\"" +
+                                          rs.outputs + "\"");
+    std::vector<double> w(points.size(), 1.0);
+    if (rs.areaWeights) {
+        w = apertureAreaWeights(points, D);
+        for (std::size_t i = 0; i < w.size(); ++i)
+            if (!(w[i] > 0))
+                throw InputError(file, where,
+                                 "output point '" + r.names[i] +
+                                     "' gets no aperture area with weighting=\"area\" (another point at the same "
+                                     "place?); use weighting=\"equal\" or remove it");
+    }
+    double sum = 0;
+    for (double x : w) sum += x;
+    for (double& x : w) x /= sum;
+    try {
+        const ParaboloidFit fit(points, w, f);
+        const int nm = static_cast<int>(se.modeBodies.size());
+        r.normalPerMode.resize(fit.pointCount(), nm);
+        const SimTK::Rotation& R_SF = X_SF.R();
+        for (int i = 0; i < fit.pointCount(); ++i) {
+            const Vec3 n_F = ~R_SF * fit.normal(i);
+            const Eigen::RowVector3d nrow(n_F[0], n_F[1], n_F[2]);
+            r.normalPerMode.row(i) = nrow * se.realisation.outputShapes.middleRows(6 * r.outputs[i], 3);
+        }
+        r.fitPerMode = fit.projector() * r.normalPerMode;
+        r.points_S = fit.points();
+        r.weights = fit.weights();
+    } catch (const std::invalid_argument& e) {
+        throw InputError(file, where, std::string("best-fit paraboloid: ") + e.what());
+    }
+    r.bdf = beamDeviationFactor(f, D, rs.taperK);
+    return r;
+}
+
 }  // namespace
+
+ParaboloidMotion calcM1BestFit(const model::BuiltSystem& sys, const Optics& o, const SimTK::State& s,
+                               double* surfaceRms) {
+    const ParaboloidParameters b = m1FitParameters(sys, o, s);
+    if (surfaceRms) {
+        *surfaceRms = 0;
+        if (o.m1Surface.present) {
+            const Eigen::VectorXd z =
+                model::superelementCoordinates(sys.matter, sys.superelements[o.m1Surface.superelement], s);
+            const ParaboloidFit fit(o.m1Surface.points_S, o.m1Surface.weights, o.m1FocalLength);
+            const Eigen::VectorXd e = o.m1Surface.normalPerMode * z;
+            double acc = 0;
+            for (int i = 0; i < fit.pointCount(); ++i) {
+                const double res = e(i) - fit.modelNormal(i, b);
+                acc += o.m1Surface.weights[i] * res * res;
+            }
+            *surfaceRms = std::sqrt(acc);  // weights sum to 1
+        }
+    }
+    return toMotion(b);
+}
 
 SimTK::Vec3 skyDirection(double az, double el) {
     return Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
@@ -207,6 +331,7 @@ Optics resolveOptics(const model::BuiltSystem& sys) {
     o.m1FocalLength = os.m1FocalLength;
     o.m1.curvature = 1.0 / (2.0 * os.m1FocalLength);
     o.m1.conic = os.m1Conic;
+    if (os.m1Surface.present) o.m1Surface = resolveSurface(sys, os, spec.file);
 
     // Reference configuration: every coordinate zero.
     SimTK::State s = sys.defaultState();

@@ -11,10 +11,13 @@
 // deformation, drive twist or rigid rotation changes the line of sight.
 #include <Simbody.h>
 
+#include <Eigen/Dense>
+
 #include <string>
 #include <vector>
 
 #include "src/model/builder.hpp"
+#include "src/pointing/paraboloid_fit.hpp"
 
 namespace boresight::pointing {
 
@@ -28,9 +31,26 @@ struct Surface {
 /// Most fold mirrors between M2 and the receiver.
 inline constexpr std::size_t kMaxFolds = 8;
 
+/// A deformable M1 (<m1><surface>): its best-fit paraboloid follows the
+/// output points of a superelement whose reference link carries M1. The fit
+/// is linear in the superelement's modal coordinates zeta, so it is held as
+/// one 6 x nm matrix (docs/pointing.md, "Deformed M1").
+struct ReflectorSurface {
+    bool present = false;
+    std::size_t superelement = 0;        // index in BuiltSystem::superelements
+    std::vector<int> outputs;            // output point indices of that superelement
+    std::vector<std::string> names;
+    Eigen::Matrix<double, kParaboloidParameters, Eigen::Dynamic> fitPerMode;  // BFP parameters per zeta_j
+    Eigen::MatrixXd normalPerMode;       // points x nm: normal displacement per zeta_j
+    std::vector<SimTK::Vec3> points_S;   // on the nominal surface, in M1's vertex frame
+    std::vector<double> weights;         // aperture area (or 1), normalised to sum 1
+    double bdf = 1;                      // beam deviation factor applied to the BFP decentre
+};
+
 /// Optics of a built system, resolved once.
 struct Optics {
     Surface m1, m2;
+    ReflectorSurface m1Surface;
     std::vector<Surface> folds;          // flat, in order from M2 to the receiver
     SimTK::MobilizedBodyIndex receiverBody;
     SimTK::Vec3 p_BR{0};                 // receiver point on its body
@@ -55,6 +75,12 @@ struct ChiefRay {
 /// ray misses a mirror or the solve does not converge (a grossly deformed
 /// structure).
 ChiefRay traceChiefRay(const model::BuiltSystem& sys, const Optics& optics, const SimTK::State& s);
+
+/// The best-fit paraboloid of the deformed M1 at a state (Position stage), in
+/// M1's vertex frame; all zero without <surface>. `surfaceRms` (optional)
+/// receives the weighted RMS normal residual, m.
+ParaboloidMotion calcM1BestFit(const model::BuiltSystem& sys, const Optics& optics, const SimTK::State& s,
+                               double* surfaceRms = nullptr);
 
 /// Pointing error of a line-of-sight direction d (site frame) against the
 /// commanded azimuth/elevation (rad): tangent-plane coordinates
