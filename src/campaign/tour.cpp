@@ -103,11 +103,14 @@ void stepModes(TourContext& t) {
     const model::ModelSpec& spec = t.opt.spec;
     auto sys = model::buildSystem(spec);
     t.report << "## 2. Modal analysis\n\n"
-             << "Linearised about the static equilibrium under gravity, drives locked (locked-rotor modes).\n\n";
+             << "Linearised about the static equilibrium under gravity, drives locked (locked-rotor modes). "
+                "XEL/EL \"/mm: the static line-of-sight change for the mode shape scaled to 1 mm largest point "
+                "displacement (which modes steer the beam).\n\n";
     for (double elDeg : {90.0, 20.0}) {
         linear::ModalOptions opt;
         opt.pose.elevation = units::degToRad(elDeg);
         linear::ModalResult r = linear::computeModes(*sys, opt);
+        linear::addPointingGains(*sys, r, opt.pose);
         const std::string name = "modes_el" + std::to_string(static_cast<int>(elDeg));
         nlohmann::json j = linear::modesToJson(r, opt, 30);
         j["model"] = spec.file;

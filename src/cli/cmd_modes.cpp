@@ -31,6 +31,7 @@ void run(const ModesArgs& a) {
     opt.drives = a.drives == "free" ? linear::DriveCondition::Free : linear::DriveCondition::Locked;
     opt.gravity = !a.noGravity;
     linear::ModalResult r = linear::computeModes(*sys, opt);
+    linear::addPointingGains(*sys, r, opt.pose);
     std::ostream& text = a.json == "-" ? std::cerr : std::cout;  // keep stdout pure JSON with --json -
     text << "Modes of " << spec.file << " at AZ " << a.azimuthDeg << " deg, EL " << a.elevationDeg
               << " deg, drives " << a.drives << (a.noGravity ? ", no gravity" : ", gravity on") << " ("
@@ -49,7 +50,10 @@ CommandRegistrar reg(20, [](CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "modes",
         "Modal analysis: linearise the structure about its static equilibrium under gravity at a pose and "
-        "print natural frequencies, modal damping, and the part holding most of each mode's kinetic energy.");
+        "print natural frequencies, modal damping, the part holding most of each mode's kinetic energy and, for a "
+        "telescope, each mode's pointing gain: the static line-of-sight change (XEL, EL) in arcsec for the mode "
+        "shape scaled to 1 mm largest point displacement (mass centres of links and beam nodes, superelement "
+        "output points).");
     args->model.addTo(*cmd);
     cmd->add_option("--elevation", args->elevationDeg, "Elevation of the pose, deg (default 90 = zenith)");
     cmd->add_option("--azimuth", args->azimuthDeg, "Azimuth of the pose, deg (default 0)");

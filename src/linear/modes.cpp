@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "src/common/error.hpp"
+#include "src/pointing/optics.hpp"
 
 namespace boresight::linear {
 
@@ -94,6 +95,60 @@ ModeShapeDescription describeModeShape(const BuiltSystem& sys, const SimTK::Stat
     sys.system.realize(sv, SimTK::Stage::Velocity);
     d.label = describeMotion(sys, sv, best->first);
     return d;
+}
+
+double largestPointDisplacement(const BuiltSystem& sys, const SimTK::State& s0, const Eigen::VectorXd& shape,
+                                std::string* where) {
+    SimTK::State s = s0;
+    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = shape(i);
+    sys.system.realize(s, SimTK::Stage::Velocity);
+    double best = 0;
+    auto consider = [&](double v, const std::string& name) {
+        if (v > best) {
+            best = v;
+            if (where) *where = name;
+        }
+    };
+    for (const auto& b : sys.bodies) {
+        if (b.kind != BodyKind::Link && b.kind != BodyKind::BeamNode) continue;
+        const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
+        consider(mb.findStationVelocityInGround(s, mb.getBodyMassProperties(s).getMassCenter()).norm(), b.name);
+    }
+    for (const model::SuperelementInfo& se : sys.superelements) {
+        const SimTK::MobilizedBody& ref = sys.matter.getMobilizedBody(se.reference);
+        const SimTK::Rotation R_GF = ref.getBodyTransform(s).R() * se.X_LF.R();
+        const Eigen::VectorXd rates = model::superelementRates(sys.matter, se, s);
+        for (std::size_t k = 0; k < se.realisation.outputPositions_F.size(); ++k) {
+            const Eigen::Vector3d e = se.realisation.outputShapes.middleRows(6 * static_cast<int>(k), 3) * rates;
+            const SimTK::Vec3 v = ref.findStationVelocityInGround(s, se.X_LF * se.realisation.outputPositions_F[k]) +
+                                  R_GF * SimTK::Vec3(e(0), e(1), e(2));
+            consider(v.norm(), se.name + "/" + se.realisation.outputNames[k]);
+        }
+    }
+    return best;
+}
+
+void addPointingGains(const BuiltSystem& sys, ModalResult& r, const AxisPose& pose) {
+    if (!sys.spec().optics.present) return;
+    const pointing::Optics optics = pointing::resolveOptics(sys);
+    SimTK::State s = r.equilibrium.state;
+    sys.system.realize(s, SimTK::Stage::Position);  // a copied State has no cache (perturbPositions needs N)
+    constexpr double kProbe = 1e-6;  // m of the largest point displacement: linear, far above round-off
+    auto pe = [&](const Eigen::VectorXd& p) {
+        SimTK::State t = perturbPositions(sys, s, p);
+        sys.system.realize(t, SimTK::Stage::Position);
+        return pointing::pointingError(pointing::traceChiefRay(sys, optics, t).direction, pose.azimuth,
+                                       pose.elevation);
+    };
+    for (Mode& m : r.modes) {
+        const double largest = largestPointDisplacement(sys, s, m.shape);
+        if (!(largest > 0)) continue;
+        const Eigen::VectorXd step = m.shape * (kProbe / largest);
+        const pointing::SkyOffset a = pe(step), b = pe(-step);
+        m.pointingGainXel = (a.xel - b.xel) / (2 * kProbe);
+        m.pointingGainEl = (a.el - b.el) / (2 * kProbe);
+        m.hasPointingGain = true;
+    }
 }
 
 double massWeightedMac(const Eigen::MatrixXd& M, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {

@@ -29,6 +29,10 @@ struct Mode {
     std::string label;          // e.g. "m2_hub rotation about z (site)"
     std::map<std::string, double> energyShare;  // part -> share of modal kinetic energy (sum 1)
     Eigen::VectorXd shape;      // in the full u-space (nu), mass-normalised; locked dofs 0
+    /// Static line-of-sight change per metre of the largest point displacement
+    /// of the shape (rad/m; addPointingGains; `modes` prints arcsec per mm).
+    bool hasPointingGain = false;
+    double pointingGainXel = 0, pointingGainEl = 0;
 };
 
 struct ModalResult {
@@ -68,6 +72,18 @@ struct BodyMotion {
 };
 std::vector<BodyMotion> modeShapeMotions(const model::BuiltSystem& sys, const SimTK::State& s,
                                          const Eigen::VectorXd& shape);
+
+/// Largest displacement of any physical point in a mode shape (u-space, per
+/// unit coordinate): the mass centres of link and beam-node bodies and the
+/// (deformed) output points of superelements; `where` names it. m.
+double largestPointDisplacement(const model::BuiltSystem& sys, const SimTK::State& s, const Eigen::VectorXd& shape,
+                                std::string* where = nullptr);
+
+/// Pointing gain of every mode: the static line-of-sight change (pointing
+/// error XEL and EL at the result's pose) for the mode shape scaled so that
+/// its largest point displacement is 1 m (central differences of the chief
+/// ray over +-1 um). No-op for a model without optics.
+void addPointingGains(const model::BuiltSystem& sys, ModalResult& result, const AxisPose& pose);
 
 /// Mass-weighted correlation (modal assurance criterion with M weighting)
 /// between two velocity patterns: (a'Mb)^2 / ((a'Ma)(b'Mb)), in [0, 1].

@@ -29,6 +29,9 @@ nlohmann::json modesToJson(const ModalResult& r, const ModalOptions& opt, int co
                          {"dominant_body", m.dominantPart},
                          {"label", m.label},
                          {"energy_share", share}});
+        if (m.hasPointingGain)
+            modes.back()["pointing_arcsec_per_mm"] = {{"xel", units::radToArcsec(m.pointingGainXel) * 1e-3},
+                                                      {"el", units::radToArcsec(m.pointingGainEl) * 1e-3}};
     }
     j["modes"] = modes;
     return j;
@@ -49,18 +52,30 @@ void addShapesToJson(nlohmann::json& j, const model::BuiltSystem& sys, const Mod
 std::string modesTable(const ModalResult& r, int count) {
     std::ostringstream ss;
     char line[512];
-    std::snprintf(line, sizeof line, "%4s  %10s  %7s  %-28s %6s  %s\n", "#", "f [Hz]", "zeta %", "dominant part",
-                  "share", "motion");
-    ss << line;
     const int n = static_cast<int>(r.modes.size());
     const int limit = count > 0 ? std::min(count, n) : n;
+    bool gains = false;
+    for (int k = 0; k < limit; ++k) gains = gains || r.modes[k].hasPointingGain;
+    if (gains)
+        std::snprintf(line, sizeof line, "%4s  %10s  %7s  %-28s %6s  %9s %9s  %s\n", "#", "f [Hz]", "zeta %",
+                      "dominant part", "share", "XEL \"/mm", "EL \"/mm", "motion");
+    else
+        std::snprintf(line, sizeof line, "%4s  %10s  %7s  %-28s %6s  %s\n", "#", "f [Hz]", "zeta %", "dominant part",
+                      "share", "motion");
+    ss << line;
     for (int k = 0; k < limit; ++k) {
         const Mode& m = r.modes[k];
         double share = 0;
         auto it = m.energyShare.find(m.dominantPart);
         if (it != m.energyShare.end()) share = it->second;
-        std::snprintf(line, sizeof line, "%4d  %10.4f  %7.3f  %-28s %5.1f%%  %s\n", k + 1, m.frequencyHz,
-                      100 * m.dampingRatio, m.dominantPart.c_str(), 100 * share, m.label.c_str());
+        if (gains)
+            std::snprintf(line, sizeof line, "%4d  %10.4f  %7.3f  %-28s %5.1f%%  %9.4f %9.4f  %s\n", k + 1,
+                          m.frequencyHz, 100 * m.dampingRatio, m.dominantPart.c_str(), 100 * share,
+                          units::radToArcsec(m.pointingGainXel) * 1e-3, units::radToArcsec(m.pointingGainEl) * 1e-3,
+                          m.label.c_str());
+        else
+            std::snprintf(line, sizeof line, "%4d  %10.4f  %7.3f  %-28s %5.1f%%  %s\n", k + 1, m.frequencyHz,
+                          100 * m.dampingRatio, m.dominantPart.c_str(), 100 * share, m.label.c_str());
         ss << line;
     }
     return ss.str();

@@ -8,7 +8,8 @@
 
 namespace boresight::linear {
 
-/// {"modes":[{"index","frequency_hz","damping_ratio","dominant_body","label","energy_share":{..}}], ...}
+/// {"modes":[{"index","frequency_hz","damping_ratio","dominant_body","label","energy_share":{..},
+///   "pointing_arcsec_per_mm":{"xel","el"} (when computed)}], ...}
 /// Energy shares below 0.1 % are left out. count <= 0: all modes.
 nlohmann::json modesToJson(const ModalResult& r, const ModalOptions& opt, int count);
 
@@ -17,7 +18,8 @@ nlohmann::json modesToJson(const ModalResult& r, const ModalOptions& opt, int co
 /// the largest motion left out).
 void addShapesToJson(nlohmann::json& j, const model::BuiltSystem& sys, const ModalResult& r);
 
-/// Fixed-width table: index, f [Hz], zeta [%], dominant part (share), label.
+/// Fixed-width table: index, f [Hz], zeta [%], dominant part (share), the
+/// pointing gains in arcsec per mm (when computed), label.
 std::string modesTable(const ModalResult& r, int count);
 
 }  // namespace boresight::linear
