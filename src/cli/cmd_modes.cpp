@@ -3,6 +3,7 @@
 
 #include "src/cli/common_options.hpp"
 #include "src/cli/registry.hpp"
+#include "src/common/format.hpp"
 #include "src/common/units.hpp"
 #include "src/linear/modes_io.hpp"
 
@@ -35,12 +36,23 @@ void run(const ModesArgs& a) {
     std::ostream& text = a.json == "-" ? std::cerr : std::cout;  // keep stdout pure JSON with --json -
     text << "Modes of " << spec.file << " at AZ " << a.azimuthDeg << " deg, EL " << a.elevationDeg
               << " deg, drives " << a.drives << (a.noGravity ? ", no gravity" : ", gravity on") << " ("
-              << r.activeDofs.size() << " degrees of freedom)\n"
-              << linear::modesTable(r, a.count);
+              << r.activeDofs.size() << " degrees of freedom)\n";
+    for (const model::BalanceSpec& b : spec.balances)
+        text << "Balance (bs:balance, line " << b.line << "): " << b.link << " " << formatGeneral(b.mass, 7)
+             << " kg (file: " << formatGeneral(b.fileMass, 7) << " kg); mass centre of what the " << b.axis
+             << " axis carries " << formatGeneral(b.residualOffset * 1e3, 3) << " mm from the axis\n";
+    text << linear::modesTable(r, a.count);
     if (!a.json.empty()) {
         nlohmann::json j = linear::modesToJson(r, opt, a.count);
         j["model"] = spec.file;
         if (a.shapes) linear::addShapesToJson(j, *sys, r);
+        for (const model::BalanceSpec& b : spec.balances)
+            j["balance"].push_back({{"link", b.link},
+                                    {"axis", b.axis},
+                                    {"mass_kg", b.mass},
+                                    {"file_mass_kg", b.fileMass},
+                                    {"carried_mass_kg", b.carriedMass},
+                                    {"residual_offset_m", b.residualOffset}});
         writeOutput(a.json, j.dump(2) + "\n");
     }
 }

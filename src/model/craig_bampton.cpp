@@ -377,6 +377,13 @@ Eigen::MatrixXd equalisingRotation(const Eigen::MatrixXd& P0) {
     return Q;
 }
 
+void calcRigidMass(const ReducedSuperelement& r, double& mass, SimTK::Vec3& com_S) {
+    SimTK::Vec3 c;
+    SimTK::Mat33 J;
+    rigidParameters(r.M.topLeftCorner<6, 6>(), mass, c, J);
+    com_S = r.p_SF + c;
+}
+
 SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double defaultDampingRatio,
                                             const SimTK::MassProperties& own, bool referenceFixed,
                                             const std::string& file, const std::string& w) {

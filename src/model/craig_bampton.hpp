@@ -29,6 +29,10 @@ struct ModelSpec;
 /// check the result; fills SuperelementSpec::reduced. Throws InputError.
 void reduceSuperelements(ModelSpec& spec);
 
+/// Mass and mass centre (in S) of a reduced superelement, from the rigid
+/// block of its mass matrix.
+void calcRigidMass(const ReducedSuperelement& r, double& mass, SimTK::Vec3& com_S);
+
 /// Number of reductions computed (not taken from the cache) so far, for tests.
 int inlineReductionCount();
 

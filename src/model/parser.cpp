@@ -24,6 +24,7 @@
 #include "src/common/format.hpp"
 #include "src/common/number.hpp"
 #include "src/common/input_file.hpp"
+#include "src/model/balance.hpp"
 #include "src/model/craig_bampton.hpp"
 #include "src/model/xml_util.hpp"
 
@@ -107,6 +108,29 @@ std::mutex& urdfdomMutex() {
 // ---------------------------------------------------------------------------
 // Overrides on the XML document.
 
+/// A beam that names a property card (section="NAME", material="NAME") and is
+/// the target of an override of its own section/material: give it a private
+/// copy of the card as its child, so the override changes this beam only (as
+/// for a beam with its own <section>); `bs:section[NAME]@...` changes the
+/// card, for every beam that uses it. Null if `t` names no such card.
+TiXmlElement* privateCopyOfCard(TiXmlElement* root, TiXmlElement* t, const std::string& kind) {
+    if (kind != "section" && kind != "material") return nullptr;
+    const char* ref = t->Attribute(kind.c_str());
+    if (!ref) return nullptr;
+    const std::string cardTag = "bs:" + kind;
+    for (TiXmlElement* card = root->FirstChildElement(cardTag); card; card = card->NextSiblingElement(cardTag)) {
+        const char* name = card->Attribute("name");
+        if (!name || std::string(name) != ref) continue;
+        TiXmlElement copy(kind);
+        for (const TiXmlAttribute* a = card->FirstAttribute(); a; a = a->Next())
+            if (std::string(a->Name()) != "name") copy.SetAttribute(a->Name(), a->Value());
+        t->RemoveAttribute(kind.c_str());
+        TiXmlNode* inserted = t->InsertEndChild(copy);
+        return inserted ? inserted->ToElement() : nullptr;
+    }
+    return nullptr;  // unknown card: the parser reports it
+}
+
 void applyOverrides(Doc& doc, TiXmlElement* root, const std::vector<Override>& overrides) {
     for (const auto& ov : overrides) {
         auto at = ov.path.rfind('@');
@@ -152,7 +176,9 @@ void applyOverrides(Doc& doc, TiXmlElement* root, const std::vector<Override>& o
                 std::vector<TiXmlElement*> next;
                 for (TiXmlElement* t : targets) {
                     if (cpat.empty()) {
-                        if (TiXmlElement* c = t->FirstChildElement(ctag)) next.push_back(c);
+                        TiXmlElement* c = t->FirstChildElement(ctag);
+                        if (!c) c = privateCopyOfCard(root, t, ctag);
+                        if (c) next.push_back(c);
                         continue;
                     }
                     for (TiXmlElement* c = t->FirstChildElement(ctag); c; c = c->NextSiblingElement(ctag)) {
@@ -332,13 +358,22 @@ private:
                 rawJoints_.push_back({name, xml::requireString(doc_, p, "link"),
                                       xml::requireString(doc_, c, "link"), el});
             } else if (tag.compare(0, 3, "bs:") == 0) {
-                static const std::set<std::string> known = {"bs:beam",  "bs:compliance", "bs:closure",
-                                                            "bs:drive", "bs:encoder",    "bs:optics", "bs:aero",
-                                                            "bs:superelement"};
+                static const std::set<std::string> known = {
+                    "bs:beam", "bs:compliance", "bs:closure",      "bs:drive",   "bs:encoder",
+                    "bs:optics", "bs:aero",     "bs:superelement", "bs:section", "bs:material", "bs:balance"};
                 if (!known.count(tag))
                     xml::fail(doc_, el, "unknown extension element <" + tag +
                                             "> (known: bs:beam, bs:compliance, bs:closure, bs:drive, "
-                                            "bs:encoder, bs:optics, bs:aero, bs:superelement)");
+                                            "bs:encoder, bs:optics, bs:aero, bs:superelement, bs:section, "
+                                            "bs:material, bs:balance)");
+                if (tag == "bs:section" || tag == "bs:material") {
+                    auto& cards = tag == "bs:section" ? sectionCards_ : materialCards_;
+                    const std::string name = xml::requireString(doc_, el, "name");
+                    if (cards.count(name))
+                        xml::fail(doc_, el, "duplicate <" + tag + " name=\"" + name + "\"> (first at line " +
+                                                std::to_string(cards[name]->Row()) + ")");
+                    cards[name] = el;
+                }
                 if (tag == "bs:beam" || tag == "bs:closure" || tag == "bs:superelement") {
                     std::string name = xml::requireString(doc_, el, "name");
                     if (extNames_.count(name))
@@ -704,7 +739,12 @@ private:
             else if (tag == "bs:encoder") encoderEls_.push_back(el);
             else if (tag == "bs:optics") parseOptics(el);
             else if (tag == "bs:superelement") spec_.superelements.push_back(parseSuperelement(el));
-            else if (tag == "bs:aero") {
+            else if (tag == "bs:balance") parseBalance(el);
+            else if (tag == "bs:section" || tag == "bs:material") {
+                // Property cards: read through the beams that name them; checked here even if unused.
+                if (tag == "bs:section") parseSection(el);
+                else parseMaterial(el);
+            } else if (tag == "bs:aero") {
                 spec_.aero.push_back(parseAero(el));
                 aeroEls.push_back(el);
             }
@@ -741,8 +781,59 @@ private:
         return nullptr;
     }
 
+    /// The element holding a beam's section or material: its own <section> /
+    /// <material> child, or the named card <bs:section name> / <bs:material
+    /// name> that its section="NAME" / material="NAME" attribute refers to.
+    const TiXmlElement* propertyElement(const TiXmlElement* user, const std::string& kind) {
+        const TiXmlElement* own = xml::child(user, kind.c_str());
+        const char* ref = user->Attribute(kind.c_str());
+        const auto& cards = kind == "section" ? sectionCards_ : materialCards_;
+        if (ref && own)
+            xml::fail(doc_, own, "<" + kind + "> given here and " + kind + "=\"" + ref + "\" on <" + user->ValueStr() +
+                                     ">; give one of them");
+        if (ref) {
+            auto it = cards.find(ref);
+            if (it == cards.end()) {
+                std::string known;
+                for (const auto& kv : cards) known += (known.empty() ? "" : ", ") + kv.first;
+                xml::failAttr(doc_, user, kind.c_str(),
+                              "no <bs:" + kind + " name=\"" + ref + "\"> in the model" +
+                                  (known.empty() ? "" : " (known: " + known + ")"));
+            }
+            return it->second;
+        }
+        if (!own)
+            xml::fail(doc_, user, "missing <" + kind + "> (or " + kind + "=\"NAME\" naming a <bs:" + kind + ">)");
+        return own;
+    }
+
+    SectionSpec parseSection(const TiXmlElement* sec) {
+        if (sec->ValueStr() == "bs:section") xml::checkAttributes(doc_, sec, {"name", "area", "iy", "iz", "j", "shear_y", "shear_z"});
+        else xml::checkAttributes(doc_, sec, {"area", "iy", "iz", "j", "shear_y", "shear_z"});
+        xml::checkChildren(doc_, sec, {});
+        SectionSpec c;
+        c.area = xml::requireNumber(doc_, sec, "area");
+        c.iy = xml::requireNumber(doc_, sec, "iy");
+        c.iz = xml::requireNumber(doc_, sec, "iz");
+        c.j = xml::requireNumber(doc_, sec, "j");
+        c.shearY = xml::optNumber(doc_, sec, "shear_y", 5.0 / 6.0);
+        c.shearZ = xml::optNumber(doc_, sec, "shear_z", 5.0 / 6.0);
+        return c;
+    }
+
+    MaterialSpec parseMaterial(const TiXmlElement* mat) {
+        if (mat->ValueStr() == "bs:material") xml::checkAttributes(doc_, mat, {"name", "young", "shear", "density"});
+        else xml::checkAttributes(doc_, mat, {"young", "shear", "density"});
+        xml::checkChildren(doc_, mat, {});
+        MaterialSpec m;
+        m.young = xml::requireNumber(doc_, mat, "young");
+        m.shear = xml::requireNumber(doc_, mat, "shear");
+        m.density = xml::requireNumber(doc_, mat, "density");
+        return m;
+    }
+
     BeamSpec parseBeam(const TiXmlElement* el) {
-        xml::checkAttributes(doc_, el, {"name", "parent", "child", "segments"});
+        xml::checkAttributes(doc_, el, {"name", "parent", "child", "segments", "section", "material"});
         xml::checkChildren(doc_, el, {"origin", "line", "length", "section", "material", "added_mass", "damping",
                                       "child_origin"});
         BeamSpec b;
@@ -791,20 +882,8 @@ private:
             b.X_PB = parseOrigin(doc_, origin);
         }
 
-        const TiXmlElement* sec = xml::requireChild(doc_, el, "section");
-        xml::checkAttributes(doc_, sec, {"area", "iy", "iz", "j", "shear_y", "shear_z"});
-        b.section.area = xml::requireNumber(doc_, sec, "area");
-        b.section.iy = xml::requireNumber(doc_, sec, "iy");
-        b.section.iz = xml::requireNumber(doc_, sec, "iz");
-        b.section.j = xml::requireNumber(doc_, sec, "j");
-        b.section.shearY = xml::optNumber(doc_, sec, "shear_y", 5.0 / 6.0);
-        b.section.shearZ = xml::optNumber(doc_, sec, "shear_z", 5.0 / 6.0);
-
-        const TiXmlElement* mat = xml::requireChild(doc_, el, "material");
-        xml::checkAttributes(doc_, mat, {"young", "shear", "density"});
-        b.material.young = xml::requireNumber(doc_, mat, "young");
-        b.material.shear = xml::requireNumber(doc_, mat, "shear");
-        b.material.density = xml::requireNumber(doc_, mat, "density");
+        b.section = parseSection(propertyElement(el, "section"));
+        b.material = parseMaterial(propertyElement(el, "material"));
 
         if (const TiXmlElement* am = xml::child(el, "added_mass")) {
             xml::checkAttributes(doc_, am, {"per_length"});
@@ -884,7 +963,7 @@ private:
             se.nodes.push_back(node);
         }
         for (const TiXmlElement* b = el->FirstChildElement("beam"); b; b = b->NextSiblingElement("beam")) {
-            xml::checkAttributes(doc_, b, {"name", "from", "to", "up"});
+            xml::checkAttributes(doc_, b, {"name", "from", "to", "up", "section", "material"});
             xml::checkChildren(doc_, b, {"section", "material", "added_mass"});
             SeBeamSpec e;
             e.line = b->Row();
@@ -895,19 +974,17 @@ private:
                 auto u = xml::requireNumbers(doc_, b, "up", 3);
                 e.up = SimTK::Vec3(u[0], u[1], u[2]);
             }
-            const TiXmlElement* sec = xml::requireChild(doc_, b, "section");
-            xml::checkAttributes(doc_, sec, {"area", "iy", "iz", "j", "shear_y", "shear_z"});
-            e.area = xml::requireNumber(doc_, sec, "area");
-            e.iy = xml::requireNumber(doc_, sec, "iy");
-            e.iz = xml::requireNumber(doc_, sec, "iz");
-            e.j = xml::requireNumber(doc_, sec, "j");
-            e.shearY = xml::optNumber(doc_, sec, "shear_y", 5.0 / 6.0);
-            e.shearZ = xml::optNumber(doc_, sec, "shear_z", 5.0 / 6.0);
-            const TiXmlElement* mat = xml::requireChild(doc_, b, "material");
-            xml::checkAttributes(doc_, mat, {"young", "shear", "density"});
-            e.young = xml::requireNumber(doc_, mat, "young");
-            e.shear = xml::requireNumber(doc_, mat, "shear");
-            e.density = xml::requireNumber(doc_, mat, "density");
+            const SectionSpec sec = parseSection(propertyElement(b, "section"));
+            e.area = sec.area;
+            e.iy = sec.iy;
+            e.iz = sec.iz;
+            e.j = sec.j;
+            e.shearY = sec.shearY;
+            e.shearZ = sec.shearZ;
+            const MaterialSpec mat = parseMaterial(propertyElement(b, "material"));
+            e.young = mat.young;
+            e.shear = mat.shear;
+            e.density = mat.density;
             if (const TiXmlElement* am = xml::child(b, "added_mass")) {
                 xml::checkAttributes(doc_, am, {"per_length"});
                 e.addedMassPerLength = xml::requireNumber(doc_, am, "per_length");
@@ -1083,6 +1160,25 @@ private:
         return a;
     }
 
+    void parseBalance(const TiXmlElement* el) {
+        xml::checkAttributes(doc_, el, {"link", "axis", "adjust"});
+        xml::checkChildren(doc_, el, {});
+        BalanceSpec b;
+        b.line = el->Row();
+        b.link = xml::requireString(doc_, el, "link");
+        b.axis = xml::requireString(doc_, el, "axis");
+        const std::string adjust = xml::optString(el, "adjust", "mass_and_position");
+        if (adjust != "mass" && adjust != "mass_and_position")
+            xml::failAttr(doc_, el, "adjust", "expected \"mass_and_position\" (default) or \"mass\", got \"" + adjust + "\"");
+        b.movePosition = adjust == "mass_and_position";
+        if (!linkEls_.count(b.link)) xml::failAttr(doc_, el, "link", "unknown link '" + b.link + "'");
+        for (const BalanceSpec& o : spec_.balances)
+            if (o.axis == b.axis)
+                xml::fail(doc_, el, "second <bs:balance> for axis '" + b.axis + "' (first at line " +
+                                        std::to_string(o.line) + ")");
+        spec_.balances.push_back(b);
+    }
+
     void parseOptics(const TiXmlElement* el) {
         if (spec_.optics.present) xml::fail(doc_, el, "second <bs:optics>; a model has one optical system");
         xml::checkAttributes(doc_, el, {"spacing"});
@@ -1133,6 +1229,7 @@ private:
     std::map<std::string, const TiXmlElement*> linkEls_;
     std::vector<std::string> linkOrder_;
     std::map<std::string, int> jointNames_, extNames_;
+    std::map<std::string, const TiXmlElement*> sectionCards_, materialCards_;  // <bs:section>, <bs:material> by name
     std::vector<RawJoint> rawJoints_;
     std::map<std::string, const RawJoint*> parentOf_;
     std::map<std::string, std::string> beamTreeParent_;
@@ -1187,6 +1284,7 @@ ModelSpec loadModelSpecFromString(const std::string& xmlText, const std::string&
     ModelSpec spec = parser.parse(xmlText);
     validateSpec(spec, options.inertia);
     reduceSuperelements(spec);  // Craig-Bampton reduction or HDF5 data, at load time
+    applyBalances(spec);        // counterweights from the rest of the model (needs the superelements' mass)
     return spec;
 }
 

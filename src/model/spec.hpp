@@ -199,6 +199,21 @@ struct AeroSpec {
     int line = 0;
 };
 
+/// <bs:balance link axis>: the link's mass is set when the model is loaded
+/// so that everything the axis's joint carries has its mass centre on the
+/// axis (docs/model-format.md, bs:balance). Results filled by applyBalances.
+struct BalanceSpec {
+    std::string link;
+    std::string axis;                // a drive axis ("el", "az")
+    bool movePosition = true;        // adjust="mass_and_position" (default) or "mass"
+    int line = 0;
+    double fileMass = 0;             // the link's mass as written, kg
+    double mass = 0;                 // balanced mass, kg
+    double carriedMass = 0;          // everything the joint carries, balanced, kg
+    double residualOffset = 0;       // distance of its mass centre from the axis after balancing, m
+    SimTK::Vec3 shift_L{0};          // mass-centre shift applied (adjust="mass_and_position"), link frame, m
+};
+
 struct ModelSpec {
     std::string file;                // path as given
     std::string directory;           // absolute directory of the file
@@ -211,6 +226,7 @@ struct ModelSpec {
     OpticsSpec optics;
     std::vector<AeroSpec> aero;
     std::vector<SuperelementSpec> superelements;
+    std::vector<BalanceSpec> balances;
 
     const LinkSpec* findLink(const std::string& name) const;
     const JointSpec* findJoint(const std::string& name) const;
