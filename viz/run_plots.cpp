@@ -103,13 +103,21 @@ void writePointingPlot(const sim::RunDirectory& run, const std::string& title, c
 }
 
 void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath) {
-    const sim::RunSpectra& sp = run.spectra;
+    writeSpectraPlot(run.spectra, run.modes, title, basePath);
+}
+
+void writeSpectraPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath) {
+    writeSpectraPlot(run.readSpectra(), run.summary.modes, title, basePath);
+}
+
+void writeSpectraPlot(const sim::RunSpectra& sp, const std::vector<sim::RunMode>& modes, const std::string& title,
+                      const std::string& basePath) {
     if (sp.empty())
         throw InputError("", "spectra", "the run has no spectra (fewer than 32 samples in the statistics window)");
     const double fTop = sp.freqHz.back();
     std::string modeList;
     int listed = 0;
-    for (const sim::RunMode& m : run.modes)
+    for (const sim::RunMode& m : modes)
         if (m.frequencyHz > 0 && m.frequencyHz <= fTop && listed < 6)
             modeList += std::string(listed++ ? ", " : "") + formatGeneral(m.frequencyHz, 3);
     Figure fig;
@@ -157,7 +165,7 @@ void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const
             p.series.push_back(std::move(psd));
             p.series.push_back(std::move(cum));
         }
-        for (const sim::RunMode& m : run.modes)
+        for (const sim::RunMode& m : modes)
             if (m.frequencyHz >= sp.freqHz[1] && m.frequencyHz <= fTop) p.markers.push_back({true, m.frequencyHz, ""});
         p.legendPosition = "bottom left";
         fig.panels.push_back(std::move(p));

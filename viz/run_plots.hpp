@@ -1,6 +1,7 @@
 #pragma once
 // Plots of recorded runs (through the plot module viz/plot.hpp).
 #include <string>
+#include <vector>
 
 #include "src/sim/run_directory.hpp"
 #include "src/sim/simulation.hpp"
@@ -24,5 +25,13 @@ void writePointingPlot(const sim::RunDirectory& run, const std::string& title, c
 /// run's modes (RunResult::modes) as vertical lines. Throws InputError if
 /// the run has no spectra (statistics window too short).
 void writeSpectraPlot(const sim::RunResult& run, const std::string& title, const std::string& basePath);
+
+/// The same plot from a run directory (RunDirectory::readSpectra, the modes
+/// of its summary.json): what the campaign report draws for its chosen case.
+void writeSpectraPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath);
+
+/// The same plot from the spectra and modes themselves.
+void writeSpectraPlot(const sim::RunSpectra& spectra, const std::vector<sim::RunMode>& modes, const std::string& title,
+                      const std::string& basePath);
 
 }  // namespace boresight::viz

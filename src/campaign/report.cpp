@@ -26,7 +26,12 @@
 #include "src/linear/loop_report.hpp"
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
+#include "src/sim/contributions.hpp"
+#include "src/sim/modal_run.hpp"
+#include "src/sim/prepare.hpp"
+#include "src/sim/run_directory.hpp"
 #include "viz/plot.hpp"
+#include "viz/run_plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -606,6 +611,113 @@ void trackingTable(const std::vector<Rec>& recs, Writer& w, std::ostringstream& 
     if (!t.empty()) w.table(t, md);
 }
 
+// --- one case: spectra and per-mode contributions -------------------------------
+
+/// The row of the case named (or with the id) `which`; InputError naming the option if none or several.
+const CaseRow& findReportCase(const std::vector<CaseRow>& rows, const ReportOptions& o) {
+    std::vector<const CaseRow*> hits;
+    for (const CaseRow& r : rows)
+        if (r.id == o.spectraCase) return r;   // ids are unique
+    for (const CaseRow& r : rows)
+        if (r.name == o.spectraCase) hits.push_back(&r);
+    if (hits.size() == 1) return *hits.front();
+    if (hits.size() > 1)
+        throw InputError("", o.caseOption,
+                         "'" + o.spectraCase + "' names " + std::to_string(hits.size()) + " cases of campaign folder " +
+                             o.campaignDir + "; give one's id (" + hits[0]->id + ", " + hits[1]->id + ", ...)");
+    std::string some;
+    for (std::size_t i = 0; i < rows.size() && i < 5; ++i) some += (i ? ", " : "") + rows[i].name;
+    if (rows.size() > 5) some += ", ...";
+    throw InputError("", o.caseOption,
+                     "no case named '" + o.spectraCase + "' (or with that id) in campaign folder " + o.campaignDir +
+                         (rows.empty() ? std::string(", which has no cases")
+                                       : " (" + std::to_string(rows.size()) + " cases: " + some + ")"));
+}
+
+void caseSection(const CaseRow& row, const ReportOptions& o, const std::string& sweepFile, const std::string& sweepDir,
+                 Writer& w, std::ostringstream& md) {
+    md << "## Case " << row.name << ": spectra and per-mode contributions\n\n";
+    if (row.status != CaseStatus::Done) {
+        note(w.result(), md, "Case " + row.name + " (" + row.id + ") is " + caseStatusName(row.status) +
+                                 ": its spectra and contributions are left out.");
+        return;
+    }
+    const fs::path runDir = fs::path(o.campaignDir) / row.runDir;
+    const std::string stem = "case_psd";
+    md << "Run directory `" << row.runDir << "` (id " << row.id << "): dynamic PE XEL "
+       << fmt("%.4g", fig(row, "pe_xel_dynamic")) << "\", EL " << fmt("%.4g", fig(row, "pe_el_dynamic"))
+       << "\" (total), control " << fmt("%.4g", fig(row, "control_xel_dynamic")) << "\" / "
+       << fmt("%.4g", fig(row, "control_el_dynamic")) << "\", residual " << fmt("%.4g", fig(row, "residual_xel_dynamic"))
+       << "\" / " << fmt("%.4g", fig(row, "residual_el_dynamic")) << "\".\n\n";
+    // Spectra: the run directory's data (/psd of timeseries.h5, the modes of summary.json) drawn here;
+    // campaign workers do not draw psd.png.
+    try {
+        const sim::RunDirectory rd = sim::readRunDirectory(runDir.string());
+        const sim::RunSpectra sp = rd.readSpectra();
+        fs::create_directories(w.dir() / "plots");
+        w.file("plots/" + stem + ".csv", readFile((runDir / "psd.csv").string()));
+        if (sp.empty()) {
+            note(w.result(), md, "Spectra of " + row.name + ": the statistics window holds too few samples, no plot.");
+        } else if (!o.plots) {
+            note(w.result(), md, "Spectra plot of " + row.name + " left out (--no-plots); the data: plots/" + stem +
+                                     ".csv.");
+        } else if (!viz::gnuplotAvailable()) {
+            note(w.result(), md, "Spectra plot left out: gnuplot is not installed (gnuplot-nox).");
+        } else {
+            const std::string title = row.name + ": pointing error spectra over " + fmt("%.4g", rd.summary.statsStart) +
+                                      "-" + fmt("%.4g", rd.summary.statsEnd) + " s";
+            viz::writeSpectraPlot(sp, rd.summary.modes, title, (w.dir() / "plots" / stem).string());
+            for (const char* ext : {".svg", ".png"}) w.result().files.push_back("plots/" + stem + ext);
+            md << "![" << title << "](plots/" << stem << ".svg)\n\n"
+               << "One-sided Welch PSD (solid) and cumulative RMS (dashed) of the total pointing error, its control "
+                  "and its residual part, XEL and EL, over the statistics window; grey lines: the structure's "
+                  "locked-rotor modes at the case pose (docs/case-format.md, \"Spectra\"). Data: [plots/"
+               << stem << ".csv](plots/" << stem << ".csv) (arcsec).\n\n";
+        }
+    } catch (const std::exception& e) {
+        note(w.result(), md, "Spectra of " + row.name + " left out: " + e.what());
+    }
+    // Contributions: the case run again with the modal solver.
+    const std::string base = sweepFile.empty() ? "sweep" : fs::path(sweepFile).filename().string();
+    try {
+        const sim::CaseSpec c =
+            parseCaseText(row.caseYaml, (fs::path(sweepDir) / (base + "#" + row.id)).string(), sweepDir);
+        sim::PrepareOptions po;
+        po.solver = sim::Solver::Modal;
+        const sim::PreparedCase p = sim::prepareCase(c, po);
+        sim::Contributions k;
+        const sim::RunResult r = sim::simulateModal(p, {}, &k);
+        if (!r.ok()) throw RunError("the modal run diverged: " + r.error);
+        Table t;
+        t.id = "contributions";
+        t.title = "Per-mode contributions to the dynamic PE of " + row.name;
+        t.caption =
+            "The case run again with the modal solver (" + std::to_string(r.modal.modes) + " modes below " +
+            fmt("%.4g", r.modal.cutoffHz) + " Hz, drives free; docs/modal.md, \"Per-mode contributions\"): dynamic PE "
+            "XEL " + fmt("%.4g", units::radToArcsec(r.total.xel.dynamic)) + "\", EL " +
+            fmt("%.4g", units::radToArcsec(r.total.el.dynamic)) +
+            "\". share = cov(part, PE) / var(PE) over the statistics window: the shares of all parts add up to 100 % "
+            "(each part's own variance plus half of its cross terms with every other part). own = var(part) / var(PE); "
+            "100 % minus the sum of own is the cross terms (positive: parts that add up, negative: parts that cancel). "
+            "Modes below " + fmt("%.3g", 100 * o.contributionMinShare) +
+            " % in every column are summed in one row; every part in tables/contributions.json.";
+        for (const char* h : {"part", "f [Hz]", "damping [%]", "dominant part and motion", "share XEL [%]",
+                              "share EL [%]", "own XEL [%]", "own EL [%]"})
+            t.header.push_back(h);
+        for (const sim::ContributionRow& cr : sim::contributionRows(k, o.contributionMinShare)) {
+            std::vector<Cell> cells = {textCell(cr.name), cr.mode ? numberCell(cr.frequencyHz, 3) : textCell(""),
+                                       cr.mode ? numberCell(100 * cr.dampingRatio, 2) : textCell(""),
+                                       textCell(cr.mode ? cr.motion : "")};
+            for (double v : cr.value) cells.push_back(numberCell(100 * v, 1));
+            t.rows.push_back(cells);
+        }
+        w.table(t, md);
+        w.file("tables/contributions.json", sim::contributionsJson(row.name, r, k).dump(2) + "\n");
+    } catch (const std::exception& e) {
+        note(w.result(), md, "Per-mode contributions of " + row.name + " not computed: " + e.what());
+    }
+}
+
 std::string resultsCsv(const std::vector<CaseRow>& rows) {
     std::vector<std::string> header = {"id", "name", "sweep", "status", "run_status", "attempts", "case_type",
                                        "elevation_deg", "azimuth_deg", "wind_speed_ms", "wind_aoa_deg", "scan_pattern",
@@ -670,6 +782,8 @@ ReportResult writeReport(const ReportOptions& o) {
     const std::string sweepFile = db.getMeta("sweep_file").value_or("");
     const std::string sweepDir = db.getMeta("sweep_dir").value_or(".");
 
+    const CaseRow* spectraRow = o.spectraCase.empty() ? nullptr : &findReportCase(rows, o);  // before any output
+
     ReportResult res;
     const fs::path out = fs::absolute(o.outDir);
     fs::create_directories(out);
@@ -708,6 +822,7 @@ ReportResult writeReport(const ReportOptions& o) {
     windTables(recs, o, w, md);
     scanTable(recs, w, md);
     trackingTable(recs, w, md);
+    if (spectraRow) caseSection(*spectraRow, o, sweepFile, sweepDir, w, md);
 
     if (!failed.empty()) {
         md << "## Failed cases\n\n| id | name | status | attempts | error |\n|---|---|---|---:|---|\n";

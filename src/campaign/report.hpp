@@ -29,6 +29,13 @@ struct ReportOptions {
     std::vector<BudgetPoint> budget = defaultBudget();
     bool margins = true;                      ///< compute PM/GM/bandwidth (linearised model per variant and elevation)
     bool plots = true;                        ///< PE against wind speed (needs gnuplot)
+    /// A case of the campaign (its name or id) whose spectra plot (from its
+    /// run directory) and per-mode contribution table (the case run again
+    /// with the modal solver, src/sim/contributions.hpp) go into the report;
+    /// empty: none. An unknown name is an InputError naming caseOption.
+    std::string spectraCase;
+    std::string caseOption = "--case";
+    double contributionMinShare = 0.005;      ///< table rows: parts reaching this share (fraction); the rest summed
     /// Placed first in report.md (the wind and scan sweeps put their own
     /// tables and figures here): markdown, then tables written like the others.
     std::string leadMarkdown;

@@ -229,7 +229,8 @@ void statusCommand(const std::string& dir, bool failedOnly) {
 }
 
 struct ReportArgs {
-    std::string dir, out, budget;
+    std::string dir, out, budget, caseName;
+    double minSharePercent = 0.5;
     double speed = 0, budgetElevation = 20;
     bool noMargins = false, noPlots = false;
 };
@@ -304,6 +305,13 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     rep->add_option("--budget", r->budget,
                     "Allocations as SPEED:ARCSEC pairs (default 3.5:0.30,9:2.0,15:5.5: dynamic PE allowed at each wind "
                     "speed)");
+    rep->add_option("--case", r->caseName,
+                    "A case (name or id) whose pointing-error spectra (PSD and cumulative RMS from its run directory, "
+                    "modes marked) and per-mode contribution table (the case run again with the modal solver) go "
+                    "into the report; a tracking case");
+    rep->add_option("--min-share", r->minSharePercent,
+                    "With --case: contribution-table rows for modes whose share or own share of XEL or EL reaches "
+                    "this many percent (default 0.5; the rest in one row)");
     rep->add_flag("--no-margins", r->noMargins, "Leave out the control characteristics (no linearisation)");
     rep->add_flag("--no-plots", r->noPlots, "Leave out the plots (no gnuplot)");
     rep->callback([r]() {
@@ -313,6 +321,10 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         if (r->speed > 0) o.speedMs = r->speed;
         o.budgetElevationDeg = r->budgetElevation;
         if (!r->budget.empty()) o.budget = parseBudget(r->budget);
+        o.spectraCase = r->caseName;
+        if (!(r->minSharePercent >= 0) || !(r->minSharePercent <= 100))
+            throw InputError("", "--min-share", "must be a percentage in [0, 100]");
+        o.contributionMinShare = r->minSharePercent / 100;
         o.margins = !r->noMargins;
         o.plots = !r->noPlots;
         const ReportResult res = writeReport(o);

@@ -133,6 +133,53 @@ nlohmann::json contributionsJson(const std::string& caseName, const RunResult& r
     return j;
 }
 
+std::vector<ContributionRow> contributionRows(const Contributions& k, double minShare) {
+    std::vector<ContributionRow> rows;
+    ContributionRow rest;
+    rest.kind = ContributionRow::Kind::OtherModes;
+    int restCount = 0;
+    bool restWritten = false;
+    auto writeRest = [&] {
+        if (restCount > 0 && !restWritten) {
+            rest.name = std::to_string(restCount) + " other modes";
+            rows.push_back(rest);
+        }
+        restWritten = true;
+    };
+    for (const ContributionPart& p : k.parts) {
+        const bool big = std::abs(p.share[0]) >= minShare || std::abs(p.share[1]) >= minShare ||
+                         p.ownShare[0] >= minShare || p.ownShare[1] >= minShare;
+        const bool mode = p.kind == PartKind::Mode || p.kind == PartKind::Axis;
+        if (mode && !big) {
+            rest.value[0] += p.share[0];
+            rest.value[1] += p.share[1];
+            rest.value[2] += p.ownShare[0];
+            rest.value[3] += p.ownShare[1];
+            ++restCount;
+            continue;
+        }
+        if (!mode) writeRest();   // the small modes after the modes, before the other parts
+        ContributionRow r;
+        r.name = partName(p);
+        r.mode = mode;
+        r.frequencyHz = p.frequencyHz;
+        r.dampingRatio = p.dampingRatio;
+        r.motion = p.motion;
+        r.value = {p.share[0], p.share[1], p.ownShare[0], p.ownShare[1]};
+        rows.push_back(r);
+    }
+    writeRest();
+    ContributionRow sum;
+    sum.kind = ContributionRow::Kind::Sum;
+    sum.name = "sum";
+    for (const ContributionPart& p : k.parts)
+        for (int c = 0; c < 2; ++c) sum.value[c] += p.share[c];
+    sum.value[2] = k.sumOwnShares[0];
+    sum.value[3] = k.sumOwnShares[1];
+    rows.push_back(sum);
+    return rows;
+}
+
 std::string contributionsMarkdown(const std::string& caseName, const RunResult& run, const Contributions& k,
                                   double minShare) {
     std::string s = "# Contributions to the dynamic pointing error: " + caseName + "\n\n";
@@ -144,39 +191,15 @@ std::string contributionsMarkdown(const std::string& caseName, const RunResult& 
          "100 % - the sum of own is the cross terms (negative: parts that cancel).\n\n";
     s += "| part | f [Hz] | damping [%] | dominant part and motion | XEL [%] | EL [%] | XEL own [%] | EL own [%] |\n";
     s += "|---|---|---|---|---|---|---|---|\n";
-    std::array<double, 4> rest{{0, 0, 0, 0}};
-    int restCount = 0;
-    bool restWritten = false;
-    auto writeRest = [&] {
-        if (restCount > 0 && !restWritten)
-            s += "| " + std::to_string(restCount) + " other modes | | | | " + percent(rest[0]) + " | " +
-                 percent(rest[1]) + " | " + percent(rest[2]) + " | " + percent(rest[3]) + " |\n";
-        restWritten = true;
-    };
-    for (const ContributionPart& p : k.parts) {
-        const bool big = std::abs(p.share[0]) >= minShare || std::abs(p.share[1]) >= minShare ||
-                         p.ownShare[0] >= minShare || p.ownShare[1] >= minShare;
-        const bool mode = p.kind == PartKind::Mode || p.kind == PartKind::Axis;
-        if (mode && !big) {
-            rest[0] += p.share[0];
-            rest[1] += p.share[1];
-            rest[2] += p.ownShare[0];
-            rest[3] += p.ownShare[1];
-            ++restCount;
-            continue;
-        }
-        if (!mode) writeRest();   // the small modes after the modes, before the other parts
-        s += "| " + partName(p) + " | " + (mode ? formatGeneral(p.frequencyHz, 4) : "") + " | " +
-             (mode ? formatFixed(100 * p.dampingRatio, 2) : "") + " | " + (mode ? p.motion : "") + " | " +
-             percent(p.share[0]) + " | " + percent(p.share[1]) + " | " + percent(p.ownShare[0]) + " | " +
-             percent(p.ownShare[1]) + " |\n";
+    for (const ContributionRow& r : contributionRows(k, minShare)) {
+        if (r.kind == ContributionRow::Kind::Part)
+            s += "| " + r.name + " | " + (r.mode ? formatGeneral(r.frequencyHz, 4) : "") + " | " +
+                 (r.mode ? formatFixed(100 * r.dampingRatio, 2) : "") + " | " + (r.mode ? r.motion : "") + " | ";
+        else
+            s += "| " + std::string(r.kind == ContributionRow::Kind::Sum ? "**sum**" : r.name) + " | | | | ";
+        s += percent(r.value[0]) + " | " + percent(r.value[1]) + " | " + percent(r.value[2]) + " | " +
+             percent(r.value[3]) + " |\n";
     }
-    writeRest();
-    double sum[2] = {0, 0};
-    for (const ContributionPart& p : k.parts)
-        for (int c = 0; c < 2; ++c) sum[c] += p.share[c];
-    s += "| **sum** | | | | " + percent(sum[0]) + " | " + percent(sum[1]) + " | " + percent(k.sumOwnShares[0]) +
-         " | " + percent(k.sumOwnShares[1]) + " |\n";
     return s;
 }
 

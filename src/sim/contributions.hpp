@@ -80,9 +80,25 @@ struct Contributions {
 /// the rule, every part with its share and own share per channel (fractions).
 nlohmann::json contributionsJson(const std::string& caseName, const RunResult& run, const Contributions& k);
 
-/// The table (Markdown, also what the command prints): parts whose share or
-/// own share of XEL or EL reaches minShare (a fraction), the others summed in
-/// one row, then the sums.
+/// One row of the contributions table: a part, the small modes summed, or the sums.
+struct ContributionRow {
+    enum class Kind { Part, OtherModes, Sum } kind = Kind::Part;
+    std::string name;                 // "mode 3", "axis mode 1", "static correction", "command", "12 other modes", "sum"
+    bool mode = false;                // a mode (Mode, Axis): frequency, damping and motion apply
+    double frequencyHz = 0, dampingRatio = 0;
+    std::string motion;               // dominant part and motion
+    /// Fractions: share XEL, share EL, own XEL, own EL (NaN if var(PE) = 0).
+    std::array<double, 4> value{};
+};
+
+/// The rows of the table: parts whose share or own share of XEL or EL
+/// reaches minShare (a fraction) in the order of Contributions::parts, the
+/// other modes summed in one row after the modes, then the sums (shares:
+/// the sum over every part, 1; own: sumOwnShares). The command and the
+/// report's campaign table both print these rows.
+std::vector<ContributionRow> contributionRows(const Contributions& k, double minShare);
+
+/// The table (Markdown, also what the command prints): contributionRows.
 std::string contributionsMarkdown(const std::string& caseName, const RunResult& run, const Contributions& k,
                                   double minShare);
 

@@ -104,6 +104,20 @@ RunSummary parseSummary(const std::string& path) {
     s.statsEnd = window[1].is_null() ? kNaN : window[1].get<double>();
     s.simulatedS = r.number(s.json, "sim_s", "");
     s.wallS = r.number(s.json, "wall_s", "");
+    if (auto it = s.json.find("modes"); it != s.json.end()) {
+        if (!it->is_array()) throw InputError(path, "modes", "expected a list of modes");
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            const nlohmann::json& m = (*it)[i];
+            const std::string where = "modes." + std::to_string(i);
+            RunMode mode;
+            mode.frequencyHz = r.number(m, "frequency_hz", where);
+            mode.dampingRatio = r.number(m, "damping_ratio", where);
+            const nlohmann::json& label = r.at(m, "label", where);
+            if (!label.is_string()) throw InputError(path, where + ".label", "expected a string");
+            mode.label = label.get<std::string>();
+            s.modes.push_back(mode);
+        }
+    }
     return s;
 }
 
@@ -262,6 +276,64 @@ RecordedFrames readRecordedFrames(const std::string& h5path) {
     return f;
 }
 
+RunSpectra readRunSpectra(const std::string& h5path) {
+    RunSpectra sp;
+    std::string where = "/psd";
+    try {
+        H5::Exception::dontPrint();
+        checkInputFile(h5path, kMaxRunFileBytes);  // a regular file (a FIFO would block HDF5)
+        H5::H5File file(h5path, H5F_ACC_RDONLY);
+        if (!file.nameExists("/psd"))
+            throw InputError(h5path, "/psd", "missing: a run written before spectra were recorded; rerun the case");
+        H5::Group g = file.openGroup("/psd");
+        auto vec = [&](const std::string& name) {
+            where = "/psd/" + name;
+            if (!g.nameExists(name)) throw InputError(h5path, where, "missing");
+            H5::DataSet ds = g.openDataSet(name);
+            H5::DataSpace space = ds.getSpace();
+            if (space.getSimpleExtentNdims() != 1) throw InputError(h5path, where, "expected a one-dimensional dataset");
+            hsize_t n = 0;
+            space.getSimpleExtentDims(&n);
+            std::vector<double> v(n);
+            if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+            return v;
+        };
+        auto attr = [&](const std::string& name) {
+            where = "/psd@" + name;
+            if (!g.attrExists(name)) throw InputError(h5path, where, "missing");
+            H5::Attribute a = g.openAttribute(name);
+            double v = 0;
+            a.read(H5::PredType::NATIVE_DOUBLE, &v);
+            return v;
+        };
+        auto count = [&](const std::string& name) {
+            const double v = attr(name);
+            if (!(v >= 0 && v <= 9e15 && v == std::floor(v)))
+                throw InputError(h5path, where, "expected a whole number >= 0");
+            return static_cast<std::size_t>(v);
+        };
+        sp.freqHz = vec("freq_hz");
+        const auto& names = spectrumChannelNames();
+        for (int c = 0; c < kSpectrumChannels; ++c) {
+            sp.psd[c] = vec(names[c]);
+            sp.cumulativeRms[c] = vec(names[c] + "_cumulative_rms");
+            for (const std::vector<double>* v : {&sp.psd[c], &sp.cumulativeRms[c]})
+                if (v->size() != sp.freqHz.size())
+                    throw InputError(h5path, where,
+                                     "has " + std::to_string(v->size()) + " values but /psd/freq_hz has " +
+                                         std::to_string(sp.freqHz.size()));
+            sp.welchScale[c] = attr("welch_scale_" + names[c]);
+        }
+        sp.sampleRateHz = attr("sample_rate_hz");
+        sp.segmentLength = count("segment_length");
+        sp.segments = count("segments");
+        sp.samples = count("samples");
+    } catch (const H5::Exception& e) {
+        throw InputError(h5path, where, "cannot read: " + e.getDetailMsg());
+    }
+    return sp;
+}
+
 std::size_t firstNonFiniteFrame(const RecordedFrames& frames) {
     for (std::size_t i = 0; i < frames.count(); ++i) {
         const double* r = frames.row(i);
@@ -301,6 +373,8 @@ std::vector<double> RunDirectory::readChannel(const std::string& name) const {
 }
 
 RecordedFrames RunDirectory::readFrames() const { return readRecordedFrames(timeseriesPath); }
+
+RunSpectra RunDirectory::readSpectra() const { return readRunSpectra(timeseriesPath); }
 
 RunDirectory readRunDirectory(const std::string& dirIn) {
     RunDirectory r;

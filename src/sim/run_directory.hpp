@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "src/sim/provenance.hpp"
+#include "src/sim/spectra.hpp"
 #include "src/sim/statistics.hpp"
 
 namespace boresight::sim {
@@ -40,6 +41,9 @@ struct RunSummary {
     Axes total, control, residual;           ///< pe_arcsec, control_arcsec, residual_arcsec
     double statsStart = 0, statsEnd = 0;     ///< statistics_window_s
     double simulatedS = 0, wallS = 0;        ///< sim_s, wall_s
+    /// modes: the structure's modes the spectra plot marks (empty for a
+    /// summary written without the key).
+    std::vector<RunMode> modes;
 };
 
 /// case.resolved.yaml as read.
@@ -85,6 +89,8 @@ struct RunDirectory {
     std::vector<double> readChannel(const std::string& name) const;
     /// /frames (see readRecordedFrames).
     RecordedFrames readFrames() const;
+    /// /psd (see readRunSpectra).
+    RunSpectra readSpectra() const;
 };
 
 /// Read a run directory. Throws InputError naming the directory or file and
@@ -111,6 +117,13 @@ std::vector<double> readChannel(const std::string& h5path, const std::string& na
 /// Rows with non-finite coordinates are kept (a diverged run records them);
 /// see firstNonFiniteFrame().
 RecordedFrames readRecordedFrames(const std::string& h5path);
+
+/// Read the spectra group /psd of a run's timeseries.h5 (SI units, as
+/// calcRunSpectra returns them; empty if the run's window was too short).
+/// Throws InputError naming the file and dataset or attribute if the group
+/// is missing (a run written before spectra were recorded) or malformed
+/// (lengths that differ from freq_hz).
+RunSpectra readRunSpectra(const std::string& h5path);
 
 /// Index of the first frame with a non-finite coordinate, or count() if all
 /// are finite.

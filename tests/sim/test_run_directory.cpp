@@ -6,6 +6,7 @@
 
 #include <H5Cpp.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -270,6 +271,60 @@ TEST(RunDirectory, FramesAndChannelsOfTheWrongShapeAreRefused) {
     }
     e = inputErrorOf([&] { d.readFrames(); });
     EXPECT_EQ(e.where(), "/frames");
+}
+
+TEST(RunDirectory, SpectraAndModesReadBackAsWritten) {
+    testing::TempDir tmp;
+    Written w = makeRun(tmp);
+    // Without spectra (a window under 32 samples): empty, the modes list empty too.
+    {
+        const RunDirectory d = readRunDirectory(writeRunDirectory((tmp / "none").string(), w.c, w.r, w.p));
+        EXPECT_TRUE(d.readSpectra().empty());
+        EXPECT_TRUE(d.summary.modes.empty());
+    }
+    // 512 samples of a sine and a ramp at 200 Hz in the six channels.
+    std::vector<double> t(512);
+    std::array<std::vector<double>, kSpectrumChannels> x;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        t[i] = double(i) / 200;
+        for (int c = 0; c < kSpectrumChannels; ++c)
+            x[c].push_back(1e-6 * std::sin(2 * units::kPi * (3 + c) * t[i]) + 1e-8 * double(c) * double(i));
+    }
+    w.r.spectra = calcRunSpectra(t, x);
+    ASSERT_FALSE(w.r.spectra.empty());
+    w.r.modes = {{1.25, 0.02, "m2_unit translation along y (site)"}, {7.5, 0.015, "bus rotation about z (site)"}};
+    const RunDirectory d = readRunDirectory(writeRunDirectory((tmp / "run").string(), w.c, w.r, w.p));
+    const RunSpectra sp = d.readSpectra();
+    const RunSpectra& want = w.r.spectra;
+    EXPECT_EQ(sp.freqHz, want.freqHz);
+    EXPECT_EQ(sp.sampleRateHz, want.sampleRateHz);
+    EXPECT_EQ(sp.samples, want.samples);
+    EXPECT_EQ(sp.segmentLength, want.segmentLength);
+    EXPECT_EQ(sp.segments, want.segments);
+    for (int c = 0; c < kSpectrumChannels; ++c) {
+        EXPECT_EQ(sp.psd[c], want.psd[c]) << c;
+        EXPECT_EQ(sp.cumulativeRms[c], want.cumulativeRms[c]) << c;
+        EXPECT_EQ(sp.welchScale[c], want.welchScale[c]) << c;
+    }
+    ASSERT_EQ(d.summary.modes.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(d.summary.modes[i].frequencyHz, w.r.modes[i].frequencyHz);
+        EXPECT_EQ(d.summary.modes[i].dampingRatio, w.r.modes[i].dampingRatio);
+        EXPECT_EQ(d.summary.modes[i].label, w.r.modes[i].label);
+    }
+    // A channel removed: named as the missing dataset; the group removed: named as /psd.
+    {
+        H5::H5File f(d.timeseriesPath, H5F_ACC_RDWR);
+        f.unlink("/psd/pe_el_cumulative_rms");
+    }
+    InputError e = inputErrorOf([&] { d.readSpectra(); });
+    EXPECT_EQ(e.where(), "/psd/pe_el_cumulative_rms");
+    {
+        H5::H5File f(d.timeseriesPath, H5F_ACC_RDWR);
+        f.unlink("/psd");
+    }
+    e = inputErrorOf([&] { d.readSpectra(); });
+    EXPECT_EQ(e.where(), "/psd");
 }
 
 }  // namespace
