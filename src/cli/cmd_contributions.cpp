@@ -21,8 +21,7 @@ namespace {
 
 struct ContributionsArgs {
     std::string casePath, out;
-    double duration = 0;
-    bool durationGiven = false;
+    DurationOption duration;
     double minSharePercent = 0.5;
     bool quiet = false;
 };
@@ -31,10 +30,7 @@ void run(const ContributionsArgs& a) {
     const sim::CaseSpec c = sim::loadCase(a.casePath);
     sim::PrepareOptions po;
     po.solver = sim::Solver::Modal;
-    if (a.durationGiven) {
-        checkDurationOption(a.duration);
-        po.durationS = a.duration;
-    }
+    po.durationS = a.duration.get();
     if (!(a.minSharePercent >= 0) || !(a.minSharePercent <= 100))
         throw InputError("", "--min-share", "must be a percentage in [0, 100]");
     if (!a.out.empty()) checkOutputLocation(a.out, "--out", OutputKind::Folder);
@@ -69,16 +65,12 @@ CommandRegistrar reg(45, [](CLI::App& app) {
     cmd->add_option("CASE", args->casePath, "Case file (YAML; a tracking case: the modal solver is linear about one pose)")
         ->required();
     cmd->add_option("--out", args->out, "Folder for contributions.json and contributions.md (created)");
-    CLI::Option* duration =
-        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0; checked with the case)");
+    args->duration.addTo(*cmd);
     cmd->add_option("--min-share", args->minSharePercent,
                     "Table rows: modes whose share or own share of XEL or EL reaches this many percent (default 0.5; "
                     "the rest in one line; the JSON has every mode)");
     cmd->add_flag("--quiet", args->quiet, "No progress bar");
-    cmd->callback([args, duration]() {
-        args->durationGiven = duration->count() > 0;
-        run(*args);
-    });
+    cmd->callback([args]() { run(*args); });
 });
 
 }  // namespace

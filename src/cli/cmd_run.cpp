@@ -22,8 +22,7 @@ namespace {
 
 struct RunArgs {
     std::string casePath, out;
-    double duration = 0;
-    bool durationGiven = false;
+    DurationOption duration;
     std::string solver;
     bool quiet = false;
 };
@@ -31,7 +30,6 @@ struct RunArgs {
 void run(const RunArgs& a) {
     const sim::CaseSpec c = sim::loadCase(a.casePath);
     sim::PrepareOptions po;
-    if (a.durationGiven) po.durationS = a.duration;
     if (!a.solver.empty()) {
         sim::Solver sv;
         if (!sim::parseSolverName(a.solver, sv))
@@ -40,7 +38,7 @@ void run(const RunArgs& a) {
     }
     const std::string out = a.out.empty() ? (fs::path("runs") / c.name).string() : a.out;
     sim::checkRunDirectory(out, a.out.empty() ? "run directory" : "--out");
-    if (a.durationGiven) checkDurationOption(a.duration);
+    po.durationS = a.duration.get();
     prepareRunOutput(out, a.out.empty() ? "run directory" : "--out");  // writable, room, leftovers of killed runs
     Progress progress(c.name, a.quiet);
     const sim::CaseRun r = sim::runCase(c, [&](double t, double total, double wall) {
@@ -93,16 +91,12 @@ CommandRegistrar reg(40, [](CLI::App& app) {
         "Case format and outputs: docs/case-format.md.");
     cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
     cmd->add_option("--out", args->out, "Run directory (default: runs/<case name>); replaced when the run completes");
-    CLI::Option* duration =
-        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0; checked with the case)");
+    args->duration.addTo(*cmd);
     cmd->add_option("--solver", args->solver,
                     "Override the case's solver: nonlinear (the multibody model in time) or modal (the linear modal "
                     "model at the case's pose, tracking cases only; docs/modal.md)");
     cmd->add_flag("--quiet", args->quiet, "No progress bar; only the final line");
-    cmd->callback([args, duration]() {
-        args->durationGiven = duration->count() > 0;
-        run(*args);
-    });
+    cmd->callback([args]() { run(*args); });
 
     auto ex = std::make_shared<ExportArgs>();
     CLI::App* exp = app.add_subcommand("export-csv", "Export the recorded signals of a run (timeseries.h5) as CSV, "

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "src/cli/common_options.hpp"
 #include "src/cli/output_checks.hpp"
 #include "src/cli/registry.hpp"
 #include "src/common/atomic_file.hpp"
@@ -20,8 +21,8 @@ namespace {
 struct SensitivityArgs {
     std::string casePath, out, step = "10%", solver = "modal";
     std::vector<std::string> params;
-    double duration = 0;
-    bool durationGiven = false, quiet = false;
+    DurationOption duration;
+    bool quiet = false;
 };
 
 double parseStep(const std::string& text) {
@@ -41,10 +42,7 @@ void run(const SensitivityArgs& a) {
     o.step = parseStep(a.step);
     if (!sim::parseSolverName(a.solver, o.solver))
         throw InputError("", "--solver", "must be nonlinear or modal, got '" + a.solver + "'");
-    if (a.durationGiven) {
-        checkDurationOption(a.duration);
-        o.durationS = a.duration;
-    }
+    o.durationS = a.duration.get();
     checkOutputLocation(a.out, "--out", OutputKind::Folder);
     const sim::SensitivityResult r = sim::calcSensitivity(c, o, [&](int k, int n, const std::string& what) {
         if (!a.quiet) std::cerr << "boresight: run " << k << "/" << n << ": " << what << "\n";
@@ -72,14 +70,10 @@ CommandRegistrar reg(46, [](CLI::App& app) {
         ->required();
     cmd->add_option("--step", args->step, "Relative step, e.g. 10% (default) or 0.05");
     cmd->add_option("--solver", args->solver, "modal (default; tracking cases) or nonlinear");
-    CLI::Option* duration =
-        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0)");
+    args->duration.addTo(*cmd);
     cmd->add_option("--out", args->out, "Output folder (created)")->required();
     cmd->add_flag("--quiet", args->quiet, "No progress lines");
-    cmd->callback([args, duration]() {
-        args->durationGiven = duration->count() > 0;
-        run(*args);
-    });
+    cmd->callback([args]() { run(*args); });
 });
 
 }  // namespace

@@ -19,8 +19,7 @@ namespace {
 
 struct VerifyArgs {
     std::string casePath, out, json, tolerance = "3%";
-    double duration = 0;
-    bool durationGiven = false;
+    DurationOption duration;
     bool quiet = false;
 };
 
@@ -43,7 +42,7 @@ void run(const VerifyArgs& a) {
     const double tol = parseTolerance(a.tolerance);
     const sim::CaseSpec c = sim::loadCase(a.casePath);
     sim::PrepareOptions po;
-    if (a.durationGiven) po.durationS = a.duration;
+    po.durationS = a.duration.get();
     if (!a.out.empty()) {
         sim::checkRunDirectory((fs::path(a.out) / "nonlinear").string(), "--out");
         sim::checkRunDirectory((fs::path(a.out) / "modal").string(), "--out");
@@ -81,18 +80,14 @@ CommandRegistrar reg(41, [](CLI::App& app) {
         "within the tolerance of the nonlinear one, 1 if not (or if a run failed), 2 for bad input. "
         "See docs/modal.md.");
     cmd->add_option("CASE", args->casePath, "Case file (YAML); its solver key is ignored")->required();
-    CLI::Option* duration =
-        cmd->add_option("--duration", args->duration, "Override the case's duration_s (s, > 0)");
+    args->duration.addTo(*cmd);
     cmd->add_option("--tolerance", args->tolerance,
                     "Largest relative difference of a dynamic value: a fraction (0.03) or a percentage (3%); "
                     "default 3%");
     cmd->add_option("--out", args->out, "Also write both run directories: OUT/nonlinear and OUT/modal");
     cmd->add_option("--json", args->json, "Write the comparison as JSON ('-' = stdout)");
     cmd->add_flag("--quiet", args->quiet, "No progress bar");
-    cmd->callback([args, duration]() {
-        args->durationGiven = duration->count() > 0;
-        run(*args);
-    });
+    cmd->callback([args]() { run(*args); });
 });
 
 }  // namespace

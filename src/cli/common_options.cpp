@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "src/cli/output_checks.hpp"
 #include "src/common/atomic_file.hpp"
 #include "src/common/error.hpp"
 
@@ -19,6 +20,16 @@ void ModelOptions::addTo(CLI::App& app) {
     app.add_flag("--allow-nonphysical-inertia", allowNonphysicalInertia,
                  "Accept links whose inertia violates the triangle inequality, with a warning (some published "
                  "URDFs have them); by default they are an error");
+}
+
+void DurationOption::addTo(CLI::App& cmd) {
+    option_ = cmd.add_option("--duration", value_, "Override the case's duration_s (s, > 0; checked with the case)");
+}
+
+std::optional<double> DurationOption::get() const {
+    if (!option_ || option_->count() == 0) return std::nullopt;
+    checkDurationOption(value_, "--duration");
+    return value_;
 }
 
 model::ParseOptions ModelOptions::parseOptions() const {
