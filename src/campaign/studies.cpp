@@ -17,6 +17,7 @@
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
 #include "src/common/error.hpp"
+#include "src/common/units.hpp"
 #include "src/sim/run_directory.hpp"
 #include "viz/plot.hpp"
 #include "viz/run_plots.hpp"
@@ -153,9 +154,19 @@ const ScanCell* findCell(const std::vector<ScanCell>& cells, double el, int ff) 
 
 std::string ffText(int ff) { return ff < 0 ? "-" : ff ? "on" : "off"; }
 
-/// Run a study's sweep into OUT/campaign and report into OUT.
-StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, ReportOptions ro,
-                     const std::function<void(const std::vector<CaseRow>&, ReportOptions&)>& addLead) {
+/// A study's sweep, checked, and its folders: OUT and OUT/campaign.
+struct StudyCampaign {
+    fs::path out, cdir;
+    Sweep sweep;
+};
+
+/// Parse a study's sweep (relative paths against `caseDir`, or OUT/campaign
+/// when every path in the text is absolute) and check, before anything runs,
+/// OUT, every case (as `boresight run` would) and, with refuseStale, the
+/// cases of an earlier sweep in OUT/campaign (they would be mixed into the
+/// report's tables).
+StudyCampaign prepareStudy(const std::string& sweepText, const StudyOptions& s, const std::string& caseDir = "",
+                           bool refuseStale = true) {
     if (s.outDir.empty()) throw InputError("", "--out", "give the output folder");
     const fs::path out = fs::absolute(s.outDir);
     const fs::path cdir = out / "campaign";
@@ -167,7 +178,7 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
         throw InputError(s.outDir, "",
                          "is not a sweep folder (it holds other files and no campaign/campaign.sqlite); give a new "
                          "or empty folder, or the folder of an earlier run of this sweep");
-    Sweep sw = parseSweep(sweepText, label, cdir.string());  // every path in the text is absolute
+    Sweep sw = parseSweep(sweepText, label, caseDir.empty() ? cdir.string() : caseDir);
 
     // Refuse what boresight run would refuse, before anything runs; a scan case
     // without duration_s gets the scan's duration (as resolveScanDurations does).
@@ -186,7 +197,7 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
         if (held != sw.name)
             throw InputError(s.outDir, "",
                              "holds the campaign '" + held + "', not a " + sw.name + "; give another --out");
-        if (!s.prune) {
+        if (!s.prune && refuseStale) {
             std::set<std::string> ids;
             for (const auto& c : sw.cases) ids.insert(c.id);
             std::size_t stale = 0;
@@ -200,13 +211,26 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
         }
     }
 
+    return {out, cdir, std::move(sw)};
+}
+
+/// Run a prepared study's cases (those not done yet) into OUT/campaign: runCampaign's exit code.
+int runStudyCampaign(const StudyCampaign& sc, const StudyOptions& s) {
     RunOptions o;
-    o.outDir = cdir.string();
+    o.outDir = sc.cdir.string();
     o.workers = s.workers;
     o.quiet = s.quiet;
     o.prune = s.prune;
+    return runCampaign(sc.sweep, o);
+}
+
+/// Run a study's sweep into OUT/campaign and report into OUT.
+StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, ReportOptions ro,
+                     const std::function<void(const std::vector<CaseRow>&, ReportOptions&)>& addLead) {
+    const StudyCampaign sc = prepareStudy(sweepText, s);
+    const fs::path &out = sc.out, &cdir = sc.cdir;
     StudyResult res;
-    res.exitCode = runCampaign(sw, o);
+    res.exitCode = runStudyCampaign(sc, s);
     if (res.exitCode == 130) return res;  // interrupted: rerun to finish; no report of a partial study
 
     std::vector<CaseRow> rows;
@@ -438,6 +462,76 @@ StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o) {
         Table gain = feedforwardGainTable(rows);
         if (!gain.empty()) r.leadTables.push_back(gain);
     });
+}
+
+// --- sensitivity -------------------------------------------------------------------
+
+std::string sensitivitySweepText(const sim::CaseSpec& c, const sim::SensitivityOptions& o) {
+    const std::vector<sim::SensitivityVariant> variants = sim::sensitivityVariants(o);   // checks step and params
+    if (c.file.empty()) throw InputError("", "CASE", "a sensitivity campaign needs the case as a file");
+    YAML::Emitter e;
+    e << YAML::BeginMap;
+    e << YAML::Key << "campaign" << YAML::Value << YAML::DoubleQuoted << "sensitivity-" + c.name;
+    e << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted
+      << "boresight sensitivity of " + c.name + ": the case as it is and each parameter scaled by 1 -+ " +
+             formatShortest(o.step) + " (" + sim::solverName(o.solver) + " solver)";
+    e << YAML::Key << "base" << YAML::Value << YAML::DoubleQuoted << fs::absolute(c.file).lexically_normal().string();
+    e << YAML::Key << "cases" << YAML::Value << YAML::BeginSeq;
+    for (const sim::SensitivityVariant& v : variants) {
+        e << YAML::BeginMap;
+        e << YAML::Key << "label" << YAML::Value
+          << (v.param < 0 ? std::string("base")
+                          : "p" + std::to_string(v.param + 1) + (v.factor < 1 ? "-down" : "-up"));
+        if (!v.override.empty()) e << YAML::Key << "overrides" << YAML::Value << YAML::DoubleQuoted << v.override;
+        e << YAML::Key << "solver" << YAML::Value << sim::solverName(o.solver);
+        // The shortest text that reads back as the same double.
+        if (o.durationS) e << YAML::Key << "duration_s" << YAML::Value << formatShortest(*o.durationS);
+        e << YAML::EndMap;
+    }
+    e << YAML::EndSeq << YAML::EndMap;
+    return std::string(e.c_str()) + "\n";
+}
+
+SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::SensitivityOptions& o,
+                                           const StudyOptions& s) {
+    const std::string text = sensitivitySweepText(c, o);
+    // Runs of an earlier sensitivity of the case (other parameters) stay in the database unused
+    // (--prune deletes them): the results are looked up by the ids of this sweep's cases.
+    const StudyCampaign sc = prepareStudy(text, s, fs::absolute(c.file).parent_path().string(), false);
+    const std::vector<sim::SensitivityVariant> variants = sim::sensitivityVariants(o);
+    if (sc.sweep.cases.size() != variants.size())
+        throw std::logic_error("sensitivity sweep: " + std::to_string(sc.sweep.cases.size()) + " cases for " +
+                               std::to_string(variants.size()) + " runs");
+    SensitivityStudyResult res;
+    res.exitCode = runStudyCampaign(sc, s);
+    res.campaignDir = sc.cdir.string();
+    if (res.exitCode == 130) return res;   // interrupted: rerun the same command to finish
+    std::map<std::string, CaseRow> byId;
+    {
+        Database db(databasePath(sc.cdir).string(), true);
+        for (CaseRow& r : db.loadCases()) byId[r.id] = std::move(r);
+    }
+    static const char* kColumns[sim::kSpectrumChannels] = {"pe_xel_dynamic",      "pe_el_dynamic",
+                                                           "control_xel_dynamic", "control_el_dynamic",
+                                                           "residual_xel_dynamic", "residual_el_dynamic"};
+    std::vector<std::array<double, sim::kSpectrumChannels>> values;
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+        const SweepCase& sc1 = sc.sweep.cases[k];
+        auto it = byId.find(sc1.id);
+        if (it == byId.end() || it->second.status != CaseStatus::Done)
+            throw RunError(c.name + " with " + variants[k].what + ": " +
+                           (it == byId.end() ? std::string("not in the results database")
+                                             : it->second.runStatus + ": " + it->second.error) +
+                           " (campaign folder " + sc.cdir.string() + "; the same command retries it)");
+        std::array<double, sim::kSpectrumChannels> v{};
+        for (int ch = 0; ch < sim::kSpectrumChannels; ++ch) {
+            const std::optional<double> f = it->second.figure(kColumns[ch]);
+            v[static_cast<std::size_t>(ch)] = f ? units::arcsecToRad(*f) : std::nan("");
+        }
+        values.push_back(v);
+    }
+    res.result = sim::assembleSensitivity(c.name, o, values);
+    return res;
 }
 
 }  // namespace boresight::campaign

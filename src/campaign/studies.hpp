@@ -2,6 +2,7 @@
 // The standard studies as front-ends of the campaign engine:
 //   boresight wind sweep MODEL ...   wind-loaded tracking over elevation x speed x angle of attack
 //   boresight scan sweep MODEL ...   the Lissajous-daisy scan over elevation, feedforward off and on
+//   boresight sensitivity CASE ...   the case as it is and with each parameter scaled down and up
 // Each builds a sweep (the text of a sweep file, docs/campaigns.md), runs it
 // with runCampaign into OUT/campaign (resumable like any campaign) and writes
 // the campaign report plus the study's own tables and plots into OUT.
@@ -13,6 +14,8 @@
 #include "src/campaign/database.hpp"
 #include "src/campaign/report.hpp"
 #include "src/campaign/table.hpp"
+#include "src/sim/case_spec.hpp"
+#include "src/sim/sensitivity.hpp"
 
 namespace boresight::campaign {
 
@@ -75,6 +78,30 @@ struct StudyResult {
 
 StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w);
 StudyResult runScanSweep(const StudyOptions& s, const ScanSweepOptions& o);
+
+/// The sweep of `boresight sensitivity`: base = the case file (its relative
+/// paths resolved from its folder), one explicit case per run of
+/// sim::sensitivityVariants, in that order, labelled base, pN-down, pN-up:
+/// `overrides` appends the scaling PATH*=FACTOR, `solver` and (--duration)
+/// `duration_s` are set on each. InputError as sim::sensitivityVariants.
+std::string sensitivitySweepText(const sim::CaseSpec& c, const sim::SensitivityOptions& o);
+
+struct SensitivityStudyResult {
+    int exitCode = 0;                              ///< of the campaign run (130: interrupted, no result)
+    std::string campaignDir;                       ///< OUT/campaign
+    std::optional<sim::SensitivityResult> result;  ///< when every run is done
+};
+
+/// `boresight sensitivity` as a campaign: the sweep above run with
+/// runCampaign into OUT/campaign (s.workers processes; a rerun resumes,
+/// skipping the done runs), every case checked first (a path that matches
+/// nothing: InputError naming it, before any run); the elasticities
+/// assembled from the results database by sim::assembleSensitivity, as the
+/// serial sim::calcSensitivity does from its runs. RunError if a run failed
+/// (diverged) after its attempts. Nothing is written into OUT but the
+/// campaign folder.
+SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::SensitivityOptions& o,
+                                           const StudyOptions& s);
 
 /// "20,60,90" -> {20, 60, 90}; InputError naming `option` for anything else.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "src/campaign/studies.hpp"
 #include "src/cli/common_options.hpp"
 #include "src/cli/output_checks.hpp"
 #include "src/cli/registry.hpp"
@@ -22,7 +23,8 @@ struct SensitivityArgs {
     std::string casePath, out, step = "10%", solver = "modal";
     std::vector<std::string> params;
     DurationOption duration;
-    bool quiet = false;
+    int workers = 0;
+    bool quiet = false, serial = false, prune = false;
 };
 
 double parseStep(const std::string& text) {
@@ -44,9 +46,27 @@ void run(const SensitivityArgs& a) {
         throw InputError("", "--solver", "must be nonlinear or modal, got '" + a.solver + "'");
     o.durationS = a.duration.get();
     checkOutputLocation(a.out, "--out", OutputKind::Folder);
-    const sim::SensitivityResult r = sim::calcSensitivity(c, o, [&](int k, int n, const std::string& what) {
-        if (!a.quiet) std::cerr << "boresight: run " << k << "/" << n << ": " << what << "\n";
-    });
+    sim::SensitivityResult r;
+    if (a.serial) {
+        if (a.workers > 0 || a.prune) throw InputError("", "--serial", "runs in this process: no --workers, --prune");
+        r = sim::calcSensitivity(c, o, [&](int k, int n, const std::string& what) {
+            if (!a.quiet) std::cerr << "boresight: run " << k << "/" << n << ": " << what << "\n";
+        });
+    } else {
+        campaign::StudyOptions so;
+        so.outDir = a.out;
+        so.workers = a.workers;
+        so.quiet = a.quiet;
+        so.prune = a.prune;
+        const campaign::SensitivityStudyResult sr = campaign::runSensitivityStudy(c, o, so);
+        if (!sr.result) {
+            std::cerr << "boresight: interrupted; rerun the same command to finish (done runs are kept in "
+                      << sr.campaignDir << ")\n";
+            exitCode() = sr.exitCode;
+            return;
+        }
+        r = *sr.result;
+    }
     fs::create_directories(a.out);
     const std::string md = sim::sensitivityMarkdown(r);
     writeFileAtomic(fs::path(a.out) / "sensitivity.json", sim::sensitivityJson(r).dump(2) + "\n");
@@ -61,8 +81,10 @@ CommandRegistrar reg(46, [](CLI::App& app) {
         "sensitivity",
         "Which parameter buys the most pointing: the case run as it is and with each --param scaled by 1 -+ --step "
         "(through the model's overrides, PATH*=FACTOR), the elasticity d ln(PE) / d ln(p) of the dynamic PE, "
-        "control and residual (XEL, EL) by central difference, ranked. Writes sensitivity.json, sensitivity.md and "
-        "the tornado chart sensitivity.png to --out. docs/case-format.md, \"Sensitivities\".");
+        "control and residual (XEL, EL) by central difference, ranked. The 2N+1 runs are a campaign in OUT/campaign "
+        "(worker processes in parallel; rerunning the same command resumes, skipping the done runs; --serial: in "
+        "this process). Writes sensitivity.json, sensitivity.md and the tornado chart sensitivity.png to --out. "
+        "docs/case-format.md, \"Sensitivities\".");
     cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
     cmd->add_option("--param", args->params,
                     "Model parameter as an override path of a numeric attribute, e.g. 'bs:beam[leg_*]/section@iz' "
@@ -71,7 +93,19 @@ CommandRegistrar reg(46, [](CLI::App& app) {
     cmd->add_option("--step", args->step, "Relative step, e.g. 10% (default) or 0.05");
     cmd->add_option("--solver", args->solver, "modal (default; tracking cases) or nonlinear");
     args->duration.addTo(*cmd);
-    cmd->add_option("--out", args->out, "Output folder (created)")->required();
+    cmd->add_option("--out", args->out,
+                    "Output folder (created): sensitivity.json, .md, .png and the campaign folder campaign/ "
+                    "(database, sweep.yaml, one run directory per run)")
+        ->required();
+    cmd->add_option("--workers,--jobs", args->workers,
+                    "Worker processes of the campaign (default: the cores this process may use)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--serial", args->serial,
+                  "Run the 2N+1 cases one after the other in this process, without a campaign folder (not "
+                  "resumable)");
+    cmd->add_flag("--prune", args->prune,
+                  "Delete the runs in OUT/campaign of an earlier sensitivity of this case with other parameters or "
+                  "settings (default: kept, unused; the runs this one shares with it are reused either way)");
     cmd->add_flag("--quiet", args->quiet, "No progress lines");
     cmd->callback([args]() { run(*args); });
 });

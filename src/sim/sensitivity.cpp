@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "src/common/error.hpp"
 #include "src/common/format.hpp"
@@ -25,7 +26,7 @@ double SensitivityRow::rankKey() const {
     return std::max(std::isfinite(a) ? a : 0.0, std::isfinite(b) ? b : 0.0);
 }
 
-SensitivityResult calcSensitivity(const CaseSpec& c, const SensitivityOptions& o, const SensitivityProgress& progress) {
+std::vector<SensitivityVariant> sensitivityVariants(const SensitivityOptions& o) {
     if (!(o.step > 0 && o.step < 1)) throw InputError("", "--step", "must be in (0 %, 100 %), e.g. 10%");
     if (o.params.empty()) throw InputError("", "--param", "give at least one parameter (an override path)");
     for (const std::string& p : o.params)
@@ -33,36 +34,33 @@ SensitivityResult calcSensitivity(const CaseSpec& c, const SensitivityOptions& o
             throw InputError("", "--param '" + p + "'",
                              "expected an override path ELEMENT[NAME]/...@ATTRIBUTE without a value, e.g. "
                              "bs:beam[leg_*]/section@iz");
-    PrepareOptions po;
-    po.solver = o.solver;
-    po.durationS = o.durationS;
+    std::vector<SensitivityVariant> v;
+    v.push_back({"the case as it is", "", -1, 1});
     const double factors[2] = {1 - o.step, 1 + o.step};
-    // Every scaled case prepared first: a path that matches nothing is refused before any run.
-    std::vector<PreparedCase> prepared;
-    prepared.push_back(prepareCase(c, po));
-    for (const std::string& p : o.params)
-        for (double f : factors) {
-            CaseSpec s = c;
-            s.overrides.push_back(p + "*=" + formatShortest(f));
-            prepared.push_back(prepareCase(s, po));
-        }
+    for (std::size_t i = 0; i < o.params.size(); ++i)
+        for (double f : factors)
+            v.push_back({o.params[i] + " x " + formatShortest(f), o.params[i] + "*=" + formatShortest(f),
+                         static_cast<int>(i), f});
+    return v;
+}
+
+CaseSpec applyVariant(const CaseSpec& c, const SensitivityVariant& v) {
+    CaseSpec s = c;
+    if (!v.override.empty()) s.overrides.push_back(v.override);
+    return s;
+}
+
+SensitivityResult assembleSensitivity(const std::string& caseName, const SensitivityOptions& o,
+                                      const std::vector<std::array<double, kSpectrumChannels>>& values) {
+    if (values.size() != 1 + 2 * o.params.size())
+        throw std::logic_error("assembleSensitivity: " + std::to_string(values.size()) + " runs for " +
+                               std::to_string(o.params.size()) + " parameters");
     SensitivityResult r;
-    r.caseName = c.name;
+    r.caseName = caseName;
     r.solver = o.solver;
     r.step = o.step;
-    const int runs = static_cast<int>(prepared.size());
-    std::vector<std::array<double, kSpectrumChannels>> values;
-    for (int k = 0; k < runs; ++k) {
-        const std::string what = k == 0 ? "the case as it is"
-                                        : o.params[static_cast<std::size_t>((k - 1) / 2)] + " x " +
-                                              formatShortest(factors[(k - 1) % 2]);
-        if (progress) progress(k + 1, runs, what);
-        const RunResult res = simulate(prepared[static_cast<std::size_t>(k)]);
-        if (!res.ok()) throw RunError(c.name + " with " + what + ": the run diverged: " + res.error);
-        values.push_back(dynamicValues(res));
-    }
     r.base = values[0];
-    const double dlnp = std::log(factors[1]) - std::log(factors[0]);
+    const double dlnp = std::log(1 + o.step) - std::log(1 - o.step);
     // A channel whose dynamic value is rounding noise (a torque the line of
     // sight does not feel in that axis) has no meaningful elasticity.
     const double scale = std::max(r.base[0], r.base[1]);
@@ -80,6 +78,26 @@ SensitivityResult calcSensitivity(const CaseSpec& c, const SensitivityOptions& o
     std::stable_sort(r.rows.begin(), r.rows.end(),
                      [](const SensitivityRow& a, const SensitivityRow& b) { return a.rankKey() > b.rankKey(); });
     return r;
+}
+
+SensitivityResult calcSensitivity(const CaseSpec& c, const SensitivityOptions& o, const SensitivityProgress& progress) {
+    const std::vector<SensitivityVariant> variants = sensitivityVariants(o);
+    PrepareOptions po;
+    po.solver = o.solver;
+    po.durationS = o.durationS;
+    // Every scaled case prepared first: a path that matches nothing is refused before any run.
+    std::vector<PreparedCase> prepared;
+    for (const SensitivityVariant& v : variants) prepared.push_back(prepareCase(applyVariant(c, v), po));
+    const int runs = static_cast<int>(prepared.size());
+    std::vector<std::array<double, kSpectrumChannels>> values;
+    for (int k = 0; k < runs; ++k) {
+        const std::string& what = variants[static_cast<std::size_t>(k)].what;
+        if (progress) progress(k + 1, runs, what);
+        const RunResult res = simulate(prepared[static_cast<std::size_t>(k)]);
+        if (!res.ok()) throw RunError(c.name + " with " + what + ": the run diverged: " + res.error);
+        values.push_back(dynamicValues(res));
+    }
+    return assembleSensitivity(c.name, o, values);
 }
 
 nlohmann::json sensitivityJson(const SensitivityResult& r) {

@@ -6,6 +6,7 @@
 // elasticities d ln(PE) / d ln(p) by central difference, ranked.
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,10 +47,36 @@ struct SensitivityResult {
     std::vector<SensitivityRow> rows;               // ranked: largest rankKey first
 };
 
+/// One of the 2N+1 runs of a sensitivity: the case as it is (override empty),
+/// or with one parameter scaled (override `PATH*=FACTOR`, appended to the
+/// case's overrides).
+struct SensitivityVariant {
+    std::string what;        // "the case as it is", "PATH x 0.9"
+    std::string override;    // "" or PATH*=FACTOR
+    int param = -1;          // index into SensitivityOptions::params (-1: the case as it is)
+    double factor = 1;
+};
+
+/// The runs in their order: the case as it is, then per parameter down and
+/// up. InputError (exit 2) for a bad step or an empty or malformed
+/// parameter (a path that matches nothing is found when the scaled case is
+/// prepared).
+std::vector<SensitivityVariant> sensitivityVariants(const SensitivityOptions& options);
+
+/// The case with a variant's override appended.
+CaseSpec applyVariant(const CaseSpec& c, const SensitivityVariant& v);
+
+/// The elasticities from the dynamic values (rad, per statistics channel) of
+/// the runs of sensitivityVariants, in that order; ranked. The serial path
+/// (calcSensitivity) and the campaign path (campaign/studies) both end here.
+SensitivityResult assembleSensitivity(const std::string& caseName, const SensitivityOptions& options,
+                                      const std::vector<std::array<double, kSpectrumChannels>>& values);
+
 /// Called before each run: its number (from 1), how many, what it is.
 using SensitivityProgress = std::function<void(int run, int runs, const std::string& what)>;
 
-/// Run the case as it is and with each parameter scaled by (1 -+ step).
+/// Run the case as it is and with each parameter scaled by (1 -+ step), one
+/// run after the other in this process.
 /// InputError (exit 2) for a bad step, an empty or malformed parameter, a path
 /// that matches no element or no numeric attribute (naming it; found when the
 /// scaled model is prepared, before the runs); RunError if a run diverges.
