@@ -104,7 +104,7 @@ void stepModes(TourContext& t) {
     auto sys = model::buildSystem(spec);
     t.report << "## 2. Modal analysis\n\n"
              << "Linearised about the static equilibrium under gravity, drives locked (locked-rotor modes). "
-                "XEL/EL \"/mm: the static line-of-sight change for the mode shape scaled to 1 mm largest point "
+                "XEL/EL \"/mm: the static line-of-sight change for the mode shape scaled to 1 mm largest "
                 "displacement (which modes steer the beam).\n\n";
     for (double elDeg : {90.0, 20.0}) {
         linear::ModalOptions opt;

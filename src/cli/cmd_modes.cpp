@@ -64,8 +64,8 @@ CommandRegistrar reg(20, [](CLI::App& app) {
         "Modal analysis: linearise the structure about its static equilibrium under gravity at a pose and "
         "print natural frequencies, modal damping, the part holding most of each mode's kinetic energy and, for a "
         "telescope, each mode's pointing gain: the static line-of-sight change (XEL, EL) in arcsec for the mode "
-        "shape scaled to 1 mm largest point displacement (mass centres of links and beam nodes, superelement "
-        "output points).");
+        "shape scaled to 1 mm largest displacement (the RMS displacement of a body's material, or of a "
+        "superelement output point).");
     args->model.addTo(*cmd);
     cmd->add_option("--elevation", args->elevationDeg, "Elevation of the pose, deg (default 90 = zenith)");
     cmd->add_option("--azimuth", args->azimuthDeg, "Azimuth of the pose, deg (default 0)");

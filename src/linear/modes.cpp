@@ -111,8 +111,15 @@ double largestPointDisplacement(const BuiltSystem& sys, const SimTK::State& s0, 
     };
     for (const auto& b : sys.bodies) {
         if (b.kind != BodyKind::Link && b.kind != BodyKind::BeamNode) continue;
+        // RMS displacement of the body's material: sqrt(|v_c|^2 + w' I_c w / m)
+        // (a body turning about its own mass centre moves too).
         const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
-        consider(mb.findStationVelocityInGround(s, mb.getBodyMassProperties(s).getMassCenter()).norm(), b.name);
+        const SimTK::MassProperties mp = mb.getBodyMassProperties(s);
+        if (!(mp.getMass() > 0)) continue;
+        const SimTK::Vec3 vc = mb.findStationVelocityInGround(s, mp.getMassCenter());
+        const SimTK::Vec3 w_B = ~mb.getBodyTransform(s).R() * mb.getBodyAngularVelocity(s);
+        const double rotational = ~w_B * (mp.calcCentralInertia() * w_B) / mp.getMass();
+        consider(std::sqrt(~vc * vc + std::max(0.0, rotational)), b.name);
     }
     for (const model::SuperelementInfo& se : sys.superelements) {
         const SimTK::MobilizedBody& ref = sys.matter.getMobilizedBody(se.reference);

@@ -29,7 +29,7 @@ struct Mode {
     std::string label;          // e.g. "m2_hub rotation about z (site)"
     std::map<std::string, double> energyShare;  // part -> share of modal kinetic energy (sum 1)
     Eigen::VectorXd shape;      // in the full u-space (nu), mass-normalised; locked dofs 0
-    /// Static line-of-sight change per metre of the largest point displacement
+    /// Static line-of-sight change per metre of the largest displacement
     /// of the shape (rad/m; addPointingGains; `modes` prints arcsec per mm).
     bool hasPointingGain = false;
     double pointingGainXel = 0, pointingGainEl = 0;
@@ -73,15 +73,16 @@ struct BodyMotion {
 std::vector<BodyMotion> modeShapeMotions(const model::BuiltSystem& sys, const SimTK::State& s,
                                          const Eigen::VectorXd& shape);
 
-/// Largest displacement of any physical point in a mode shape (u-space, per
-/// unit coordinate): the mass centres of link and beam-node bodies and the
+/// Largest displacement in a mode shape (u-space, per unit coordinate): over
+/// link and beam-node bodies, the RMS displacement of the body's material,
+/// sqrt(|v_c|^2 + w' I_c w / m) (mass centre and rotation about it), and the
 /// (deformed) output points of superelements; `where` names it. m.
 double largestPointDisplacement(const model::BuiltSystem& sys, const SimTK::State& s, const Eigen::VectorXd& shape,
                                 std::string* where = nullptr);
 
 /// Pointing gain of every mode: the static line-of-sight change (pointing
 /// error XEL and EL at the result's pose) for the mode shape scaled so that
-/// its largest point displacement is 1 m (central differences of the chief
+/// its largest displacement (largestPointDisplacement) is 1 m (central differences of the chief
 /// ray over +-1 um). No-op for a model without optics.
 void addPointingGains(const model::BuiltSystem& sys, ModalResult& result, const AxisPose& pose);
 

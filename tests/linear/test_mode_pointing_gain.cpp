@@ -15,9 +15,10 @@ namespace boresight::linear {
 namespace {
 
 // M1 on a link whose support is soft only in rotation about y; the link's
-// mass centre sits 2 m from the support, so the mode's largest point
-// displacement is 2 m x the rocking angle. Everything else is heavy and stiff.
-constexpr double kLever = 2.0;
+// mass centre sits 2 m from the support, so the RMS displacement of its
+// material is theta sqrt(L^2 + I_c / m) for a rocking angle theta.
+// Everything else is heavy and stiff.
+constexpr double kLever = 2.0, kMass = 100, kInertia = 1;
 constexpr double kGainTol = 2e-3;  // relative: the rest of the structure moves a little in that mode
 
 const char* kModel = R"(<robot name="rocker" xmlns:bs="https://boresight.dev/urdf">
@@ -53,9 +54,10 @@ TEST(ModePointingGain, RigidM1RockingTurnsTheLineOfSightByTwiceItsRotation) {
     EXPECT_EQ(where, "m1");
     ASSERT_TRUE(rocking.hasPointingGain);
     // Rotation theta about the support's y (the elevation axis direction):
-    // the LOS turns by 2 theta in elevation, the mass centre moves 2 m theta.
+    // the LOS turns by 2 theta in elevation.
     const double gain = std::hypot(rocking.pointingGainXel, rocking.pointingGainEl);
-    EXPECT_NEAR(gain, 2.0 / kLever, kGainTol * 2.0 / kLever);
+    const double expected = 2.0 / std::sqrt(kLever * kLever + kInertia / kMass);
+    EXPECT_NEAR(gain, expected, kGainTol * expected);
     EXPECT_LT(std::abs(rocking.pointingGainXel), 1e-6 * gain);
     // The JSON view carries arcsec per mm.
     const nlohmann::json j = modesToJson(r, opt, 1);
