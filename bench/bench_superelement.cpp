@@ -36,13 +36,13 @@ model::SuperelementSpec grid(int nx, int ny, int modes) {
         e.name = a + "-" + b;
         e.from = a;
         e.to = b;
-        e.area = 4e-3;
-        e.iy = 2e-5;
-        e.iz = 1e-5;
-        e.j = 1e-5;
-        e.young = 2.1e11;
-        e.shear = 8.1e10;
-        e.density = 7850;
+        e.section.area = 4e-3;
+        e.section.iy = 2e-5;
+        e.section.iz = 1e-5;
+        e.section.j = 1e-5;
+        e.material.young = 2.1e11;
+        e.material.shear = 8.1e10;
+        e.material.density = 7850;
         se.beams.push_back(e);
     };
     for (int i = 0; i < nx; ++i)

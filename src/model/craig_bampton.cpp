@@ -42,9 +42,10 @@ std::string contentKey(const SuperelementSpec& se) {
     for (const auto& n : se.nodes) ss << n.name << ' ' << n.p_S << ';';
     ss << '|';
     for (const auto& b : se.beams)
-        ss << b.name << ' ' << b.from << ' ' << b.to << ' ' << b.up << ' ' << b.area << ' ' << b.iy << ' ' << b.iz
-           << ' ' << b.j << ' ' << b.shearY << ' ' << b.shearZ << ' ' << b.young << ' ' << b.shear << ' '
-           << b.density << ' ' << b.addedMassPerLength << ';';
+        ss << b.name << ' ' << b.from << ' ' << b.to << ' ' << b.up << ' ' << b.section.area << ' ' << b.section.iy
+           << ' ' << b.section.iz << ' ' << b.section.j << ' ' << b.section.shearY << ' ' << b.section.shearZ << ' '
+           << b.material.young << ' ' << b.material.shear << ' ' << b.material.density << ' '
+           << b.addedMassPerLength << ';';
     ss << '|';
     for (const auto& o : se.outputs) ss << o.name << ' ' << o.node << ';';
     return ss.str();

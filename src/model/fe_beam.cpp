@@ -23,6 +23,8 @@ std::string where(const SuperelementSpec& se, const std::string& what, int line)
 /// Local 12x12 matrices in element axes, DOF (ux uy uz rx ry rz) x 2 nodes.
 void elementMatrices(const SeBeamSpec& b, double l, Eigen::Matrix<double, 12, 12>& k,
                      Eigen::Matrix<double, 12, 12>& m) {
+    const SectionSpec& sec = b.section;
+    const MaterialSpec& mat = b.material;
     k.setZero();
     m.setZero();
     auto put = [](Eigen::Matrix<double, 12, 12>& A, const std::vector<int>& idx, const Eigen::MatrixXd& sub) {
@@ -31,24 +33,24 @@ void elementMatrices(const SeBeamSpec& b, double l, Eigen::Matrix<double, 12, 12
     };
     Eigen::Matrix2d bar;
     bar << 1, -1, -1, 1;
-    put(k, {0, 6}, b.young * b.area / l * bar);
-    put(k, {3, 9}, b.shear * b.j / l * bar);
+    put(k, {0, 6}, mat.young * sec.area / l * bar);
+    put(k, {3, 9}, mat.shear * sec.j / l * bar);
     auto bend = [&](double EI, double kappa) {
-        const double phi = kappa > 0 ? 12.0 * EI / (kappa * b.shear * b.area * l * l) : 0.0;
+        const double phi = kappa > 0 ? 12.0 * EI / (kappa * mat.shear * sec.area * l * l) : 0.0;
         Eigen::Matrix4d s;
         s << 12, 6 * l, -12, 6 * l, 6 * l, (4 + phi) * l * l, -6 * l, (2 - phi) * l * l, -12, -6 * l, 12, -6 * l,
             6 * l, (2 - phi) * l * l, -6 * l, (4 + phi) * l * l;
         return Eigen::Matrix4d(EI / (l * l * l * (1 + phi)) * s);
     };
     const Eigen::Vector4d flip(1, -1, 1, -1);  // x-z plane: w' = -ry
-    put(k, {1, 5, 7, 11}, bend(b.young * b.iz, b.shearY));
-    put(k, {2, 4, 8, 10}, flip.asDiagonal() * bend(b.young * b.iy, b.shearZ) * flip.asDiagonal());
+    put(k, {1, 5, 7, 11}, bend(mat.young * sec.iz, sec.shearY));
+    put(k, {2, 4, 8, 10}, flip.asDiagonal() * bend(mat.young * sec.iy, sec.shearZ) * flip.asDiagonal());
 
-    const double mu = b.density * b.area + b.addedMassPerLength;
+    const double mu = mat.density * sec.area + b.addedMassPerLength;
     Eigen::Matrix2d lin;
     lin << 2, 1, 1, 2;
     put(m, {0, 6}, mu * l / 6.0 * lin);
-    put(m, {3, 9}, b.density * (b.iy + b.iz) * l / 6.0 * lin);
+    put(m, {3, 9}, mat.density * (sec.iy + sec.iz) * l / 6.0 * lin);
     Eigen::Matrix4d h;
     h << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l, -13 * l,
         -3 * l * l, -22 * l, 4 * l * l;
@@ -90,12 +92,13 @@ FeBeamModel assembleBeamMesh(const SuperelementSpec& se, const std::string& file
         const struct {
             const char* name;
             double v;
-        } positive[] = {{"area", b.area}, {"iy", b.iy}, {"iz", b.iz}, {"j", b.j}, {"young", b.young},
-                        {"shear", b.shear}, {"density", b.density}};
+        } positive[] = {{"area", b.section.area},    {"iy", b.section.iy},       {"iz", b.section.iz},
+                        {"j", b.section.j},          {"young", b.material.young}, {"shear", b.material.shear},
+                        {"density", b.material.density}};
         for (const auto& p : positive)
             if (!(p.v > 0) || !std::isfinite(p.v))
                 throw InputError(file, w, std::string(p.name) + " must be positive and finite");
-        if (!(b.shearY >= 0) || !(b.shearZ >= 0) || !(b.addedMassPerLength >= 0))
+        if (!(b.section.shearY >= 0) || !(b.section.shearZ >= 0) || !(b.addedMassPerLength >= 0))
             throw InputError(file, w, "shear factors and added mass must be >= 0");
         const SimTK::Vec3 d = se.nodes[c].p_S - se.nodes[a].p_S;
         const double l = d.norm();

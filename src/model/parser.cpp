@@ -974,17 +974,8 @@ private:
                 auto u = xml::requireNumbers(doc_, b, "up", 3);
                 e.up = SimTK::Vec3(u[0], u[1], u[2]);
             }
-            const SectionSpec sec = parseSection(propertyElement(b, "section"));
-            e.area = sec.area;
-            e.iy = sec.iy;
-            e.iz = sec.iz;
-            e.j = sec.j;
-            e.shearY = sec.shearY;
-            e.shearZ = sec.shearZ;
-            const MaterialSpec mat = parseMaterial(propertyElement(b, "material"));
-            e.young = mat.young;
-            e.shear = mat.shear;
-            e.density = mat.density;
+            e.section = parseSection(propertyElement(b, "section"));
+            e.material = parseMaterial(propertyElement(b, "material"));
             if (const TiXmlElement* am = xml::child(b, "added_mass")) {
                 xml::checkAttributes(doc_, am, {"per_length"});
                 e.addedMassPerLength = xml::requireNumber(doc_, am, "per_length");

@@ -11,6 +11,7 @@
 // (tx, ty, tz, rx, ry, rz) in the files and in this spec.
 #include <SimTKcommon.h>
 
+#include "src/model/section_spec.hpp"
 #include "src/model/superelement_spec.hpp"
 
 #include <map>
@@ -94,20 +95,6 @@ struct JointSpec {
     std::optional<ComplianceSpec> compliance;
     std::optional<DriveSpec> drive;
     int line = 0;
-};
-
-struct SectionSpec {
-    double area = 0;                 // m^2
-    double iy = 0, iz = 0;           // second moments of area about local y, z, m^4
-    double j = 0;                    // torsion constant, m^4
-    double shearY = 5.0 / 6.0;       // shear area factors kappa (0: shear-rigid)
-    double shearZ = 5.0 / 6.0;
-};
-
-struct MaterialSpec {
-    double young = 0;                // Pa
-    double shear = 0;                // Pa
-    double density = 0;              // kg/m^3
 };
 
 /// Flexible Timoshenko beam of `segments` elements along local x of frame B.

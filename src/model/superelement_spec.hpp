@@ -11,6 +11,8 @@
 
 #include <Eigen/Dense>
 
+#include "src/model/section_spec.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,8 +32,8 @@ struct SeNodeSpec {
 struct SeBeamSpec {
     std::string name, from, to;
     SimTK::Vec3 up{0, 0, 1};
-    double area = 0, iy = 0, iz = 0, j = 0, shearY = 5.0 / 6.0, shearZ = 5.0 / 6.0;  // SectionSpec fields
-    double young = 0, shear = 0, density = 0;                                        // MaterialSpec fields
+    SectionSpec section;
+    MaterialSpec material;
     double addedMassPerLength = 0;   // kg/m
     int line = 0;
 };
