@@ -164,6 +164,21 @@ std::string readStringAttr(const H5::H5Object& obj, const std::string& name) {
     return v;
 }
 
+/// A one-dimensional double dataset `name` of a file or group (InputError
+/// naming `where` if it is missing or has another shape).
+std::vector<double> readVector(const H5::Group& g, const std::string& name, const std::string& h5path,
+                               const std::string& where) {
+    if (!g.nameExists(name)) throw InputError(h5path, where, "missing");
+    H5::DataSet ds = g.openDataSet(name);
+    H5::DataSpace space = ds.getSpace();
+    if (space.getSimpleExtentNdims() != 1) throw InputError(h5path, where, "expected a one-dimensional dataset");
+    hsize_t n = 0;
+    space.getSimpleExtentDims(&n);
+    std::vector<double> v(n);
+    if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    return v;
+}
+
 }  // namespace
 
 const std::vector<std::string>& runDirectoryFiles() {
@@ -210,14 +225,7 @@ std::vector<double> readChannel(const std::string& h5path, const std::string& na
         H5::H5File file(h5path, H5F_ACC_RDONLY);
         if (!file.nameExists("/timeseries") || !file.nameExists(where))
             throw InputError(h5path, where, "missing: the run did not record this channel");
-        H5::DataSet ds = file.openDataSet(where);
-        H5::DataSpace space = ds.getSpace();
-        if (space.getSimpleExtentNdims() != 1) throw InputError(h5path, where, "expected a one-dimensional dataset");
-        hsize_t n = 0;
-        space.getSimpleExtentDims(&n);
-        std::vector<double> v(n);
-        if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
-        return v;
+        return readVector(file, where, h5path, where);
     } catch (const H5::Exception& e) {
         throw InputError(h5path, where, "cannot read: " + e.getDetailMsg());
     }
@@ -288,15 +296,7 @@ RunSpectra readRunSpectra(const std::string& h5path) {
         H5::Group g = file.openGroup("/psd");
         auto vec = [&](const std::string& name) {
             where = "/psd/" + name;
-            if (!g.nameExists(name)) throw InputError(h5path, where, "missing");
-            H5::DataSet ds = g.openDataSet(name);
-            H5::DataSpace space = ds.getSpace();
-            if (space.getSimpleExtentNdims() != 1) throw InputError(h5path, where, "expected a one-dimensional dataset");
-            hsize_t n = 0;
-            space.getSimpleExtentDims(&n);
-            std::vector<double> v(n);
-            if (n) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
-            return v;
+            return readVector(g, name, h5path, where);
         };
         auto attr = [&](const std::string& name) {
             where = "/psd@" + name;
