@@ -17,21 +17,10 @@
 namespace fs = std::filesystem;
 using boresight::testing::readText;
 using boresight::testing::runCli;
-using boresight::testing::sourcePath;
+using boresight::testing::writeMiniBusStepCase;
 using boresight::testing::TempDir;
 
 namespace {
-
-/// The quasi-static bus tilt of tests/sim/test_sensitivity.cpp (mini model, 8 s, modal solver).
-fs::path busStepCase(const TempDir& dir) {
-    return dir.write("bus.yaml", "name: mini-bus-step\nmodel: " + sourcePath("models/mini/mini.urdf") +
-                                     "\npose: {azimuth_deg: 0, elevation_deg: 40}\nduration_s: 8\nsettling_s: 0.5\n"
-                                     "output: {frames_hz: 0}\n"
-                                     "overrides: ['bs:compliance[bus_mount]@damping_ratio=0.5']\n"
-                                     "excitation:\n"
-                                     "  - {type: torque_step, link: bus, axis: [0.766044443118978, 0, -0.642787609686539], "
-                                     "torque_nm: 5000, time_s: 2}\n");
-}
 
 const std::vector<std::string> kParams = {"--param", "bs:compliance[bus_mount]@stiffness", "--param",
                                           "bs:drive[el]@stiffness", "--step", "5%"};
@@ -47,7 +36,7 @@ std::vector<std::string> command(const fs::path& c, const fs::path& out, std::ve
 
 TEST(SensitivityCampaign, ParallelCampaignEqualsSerialAndResumes) {
     TempDir dir;
-    const fs::path c = busStepCase(dir);
+    const fs::path c = writeMiniBusStepCase(dir);
     auto r = runCli(command(c, dir.path() / "serial", {"--serial"}));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir.path() / "serial" / "campaign"));
@@ -79,12 +68,12 @@ TEST(SensitivityCampaign, ParallelCampaignEqualsSerialAndResumes) {
 TEST(SensitivityCampaign, PathThatMatchesNothingIsRefusedBeforeAnyRun) {
     TempDir dir;
     const fs::path out = dir.path() / "never";
-    const auto r = runCli({"sensitivity", busStepCase(dir).string(), "--param", "bs:beam[nope_*]/section@iz", "--out",
+    const auto r = runCli({"sensitivity", writeMiniBusStepCase(dir).string(), "--param", "bs:beam[nope_*]/section@iz", "--out",
                            out.string(), "--quiet"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("bs:beam[nope_*]/section@iz"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
-    const auto s = runCli({"sensitivity", busStepCase(dir).string(), "--param", "bs:compliance[bus_mount]@stiffness",
+    const auto s = runCli({"sensitivity", writeMiniBusStepCase(dir).string(), "--param", "bs:compliance[bus_mount]@stiffness",
                            "--out", out.string(), "--serial", "--workers", "2"});
     EXPECT_EQ(s.exitCode, 2) << s.err;
     EXPECT_NE(s.err.find("--serial"), std::string::npos) << s.err;

@@ -13,33 +13,18 @@
 
 namespace fs = std::filesystem;
 using boresight::testing::sourcePath;
+using boresight::testing::writeMiniBusStepCase;
 
 namespace {
 
 constexpr double kStaticElasticity = 0.02;   // issue 17: -1 within 2 %
-
-/// The mini model at AZ 0, EL 40 with a torque step on the bus about the
-/// horizontal site axis perpendicular to both drive axes (the bus frame's
-/// (cos 40, 0, -sin 40)): the bearings take it, not the drives, so the
-/// servo hardly moves (control XEL 0.006" of 0.32"), and the bus tilts on
-/// its mount compliance (heavily damped here, so the tilt follows the load
-/// quasi-statically). The XEL pointing error is that tilt, ~ 1 / stiffness.
-fs::path busStepCase(const boresight::testing::TempDir& dir) {
-    return dir.write("bus.yaml", "name: mini-bus-step\nmodel: " + sourcePath("models/mini/mini.urdf") +
-                                     "\npose: {azimuth_deg: 0, elevation_deg: 40}\nduration_s: 8\nsettling_s: 0.5\n"
-                                     "output: {frames_hz: 0}\n"
-                                     "overrides: ['bs:compliance[bus_mount]@damping_ratio=0.5']\n"
-                                     "excitation:\n"
-                                     "  - {type: torque_step, link: bus, axis: [0.766044443118978, 0, -0.642787609686539], "
-                                     "torque_nm: 5000, time_s: 2}\n");
-}
 
 }  // namespace
 
 TEST(Sensitivity, QuasiStaticTiltHasElasticityMinusOneAndRanksFirst) {
     boresight::testing::TempDir dir;
     const fs::path out = dir.path() / "s";
-    const auto r = boresight::testing::runCli({"sensitivity", busStepCase(dir).string(), "--param",
+    const auto r = boresight::testing::runCli({"sensitivity", writeMiniBusStepCase(dir).string(), "--param",
                                                "bs:drive[az]@torque_limit", "--param",
                                                "bs:compliance[bus_mount]@stiffness", "--step", "5%", "--out",
                                                out.string(), "--quiet"});
@@ -88,7 +73,7 @@ TEST(Sensitivity, ScalingOverrideScalesEveryNumber) {
 
 TEST(Sensitivity, RefusesPathsThatMatchNothingNamingThem) {
     boresight::testing::TempDir dir;
-    const fs::path c = busStepCase(dir);
+    const fs::path c = writeMiniBusStepCase(dir);
     struct Bad {
         std::vector<std::string> extra;
         std::string expect;

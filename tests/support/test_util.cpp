@@ -91,4 +91,14 @@ CliResult runCli(const std::vector<std::string>& args, const std::string& workDi
 
 std::string sourcePath(const std::string& relative) { return (fs::path(BORESIGHT_SOURCE_DIR) / relative).string(); }
 
+std::filesystem::path writeMiniBusStepCase(const TempDir& dir) {
+    return dir.write("bus.yaml", "name: mini-bus-step\nmodel: " + sourcePath("models/mini/mini.urdf") +
+                                     "\npose: {azimuth_deg: 0, elevation_deg: 40}\nduration_s: 8\nsettling_s: 0.5\n"
+                                     "output: {frames_hz: 0}\n"
+                                     "overrides: ['bs:compliance[bus_mount]@damping_ratio=0.5']\n"
+                                     "excitation:\n"
+                                     "  - {type: torque_step, link: bus, axis: [0.766044443118978, 0, -0.642787609686539], "
+                                     "torque_nm: 5000, time_s: 2}\n");
+}
+
 }  // namespace boresight::testing

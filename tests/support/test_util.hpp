@@ -36,6 +36,15 @@ std::string readText(const std::filesystem::path& p);
 /// `text` (optional) gets the value as text.
 int ffprobeInt(const std::string& file, const std::string& entry, std::string* text = nullptr);
 
+/// A case file `bus.yaml` in `dir`: the mini model at AZ 0, EL 40 with a
+/// torque step on the bus about the horizontal site axis perpendicular to
+/// both drive axes (the bus frame's (cos 40, 0, -sin 40)): the bearings take
+/// it, not the drives, so the servo hardly moves (control XEL 0.006" of
+/// 0.32"), and the bus tilts on its mount compliance (heavily damped here, so
+/// the tilt follows the load quasi-statically). The XEL pointing error is that
+/// tilt, ~ 1 / stiffness (the sensitivity tests' known elasticity).
+std::filesystem::path writeMiniBusStepCase(const TempDir& dir);
+
 /// Absolute path of a file in the source tree.
 std::string sourcePath(const std::string& relative);
 
