@@ -56,13 +56,20 @@ std::string describeMotion(const BuiltSystem& sys, const SimTK::State& sv, const
     return part + (rotation ? " rotation about " : " translation along ") + axisWords(dir) + " (site)";
 }
 
+/// Set the velocities u = shape and realize to Velocity (in place: a copied
+/// State has no cache): body and station velocities are then a mode shape's
+/// motion per unit coordinate.
+void setMoving(const BuiltSystem& sys, SimTK::State& s, const Eigen::VectorXd& shape) {
+    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = shape(i);
+    sys.system.realize(s, SimTK::Stage::Velocity);
+}
+
 }  // namespace
 
 std::vector<BodyMotion> modeShapeMotions(const BuiltSystem& sys, const SimTK::State& s0,
                                          const Eigen::VectorXd& shape) {
     SimTK::State s = s0;
-    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = shape(i);
-    sys.system.realize(s, SimTK::Stage::Velocity);
+    setMoving(sys, s, shape);
     std::vector<BodyMotion> out;
     double maxT = 0;
     for (const auto& b : sys.bodies) {
@@ -91,8 +98,7 @@ ModeShapeDescription describeModeShape(const BuiltSystem& sys, const SimTK::Stat
     if (best == d.energyShare.end()) return d;
     d.dominantPart = best->first;
     SimTK::State sv = s;
-    for (int i = 0; i < sv.getNU(); ++i) sv.updU()[i] = shape(i);
-    sys.system.realize(sv, SimTK::Stage::Velocity);
+    setMoving(sys, sv, shape);
     d.label = describeMotion(sys, sv, best->first);
     return d;
 }
@@ -100,8 +106,7 @@ ModeShapeDescription describeModeShape(const BuiltSystem& sys, const SimTK::Stat
 double largestPointDisplacement(const BuiltSystem& sys, const SimTK::State& s0, const Eigen::VectorXd& shape,
                                 std::string* where) {
     SimTK::State s = s0;
-    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = shape(i);
-    sys.system.realize(s, SimTK::Stage::Velocity);
+    setMoving(sys, s, shape);
     double best = 0;
     auto consider = [&](double v, const std::string& name) {
         if (v > best) {
@@ -167,8 +172,7 @@ double massWeightedMac(const Eigen::MatrixXd& M, const Eigen::VectorXd& a, const
 std::map<std::string, double> kineticEnergyShares(const BuiltSystem& sys, const SimTK::State& s0,
                                                   const Eigen::VectorXd& u) {
     SimTK::State s = s0;
-    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = u(i);
-    sys.system.realize(s, SimTK::Stage::Velocity);
+    setMoving(sys, s, u);
     std::map<std::string, double> share;
     double total = 0;
     for (const auto& b : sys.bodies) {

@@ -196,21 +196,19 @@ ReflectorSurface resolveSurface(const model::BuiltSystem& sys, const model::Opti
     for (double x : w) sum += x;
     for (double& x : w) x /= sum;
     try {
-        const ParaboloidFit fit(points, w, f);
-        const int nm = static_cast<int>(se.modeBodies.size());
-        r.normalPerMode.resize(fit.pointCount(), nm);
-        const SimTK::Rotation& R_SF = X_SF.R();
-        for (int i = 0; i < fit.pointCount(); ++i) {
-            const Vec3 n_F = ~R_SF * fit.normal(i);
-            const Eigen::RowVector3d nrow(n_F[0], n_F[1], n_F[2]);
-            r.normalPerMode.row(i) = nrow * se.realisation.outputShapes.middleRows(6 * r.outputs[i], 3);
-        }
-        r.fitPerMode = fit.projector() * r.normalPerMode;
-        r.points_S = fit.points();
-        r.weights = fit.weights();
+        r.fit = std::make_shared<const ParaboloidFit>(points, w, f);
     } catch (const std::invalid_argument& e) {
         throw InputError(file, where, std::string("best-fit paraboloid: ") + e.what());
     }
+    const ParaboloidFit& fit = *r.fit;
+    r.normalPerMode.resize(fit.pointCount(), static_cast<int>(se.modeBodies.size()));
+    const SimTK::Rotation& R_SF = X_SF.R();
+    for (int i = 0; i < fit.pointCount(); ++i) {
+        const Vec3 n_F = ~R_SF * fit.normal(i);
+        const Eigen::RowVector3d nrow(n_F[0], n_F[1], n_F[2]);
+        r.normalPerMode.row(i) = nrow * se.realisation.outputShapes.middleRows(6 * r.outputs[i], 3);
+    }
+    r.fitPerMode = fit.projector() * r.normalPerMode;
     r.bdf = beamDeviationFactor(f, D, rs.taperK);
     return r;
 }
@@ -225,12 +223,12 @@ ParaboloidMotion calcM1BestFit(const model::BuiltSystem& sys, const Optics& o, c
         if (o.m1Surface.present) {
             const Eigen::VectorXd z =
                 model::superelementCoordinates(sys.matter, sys.superelements[o.m1Surface.superelement], s);
-            const ParaboloidFit fit(o.m1Surface.points_S, o.m1Surface.weights, o.m1FocalLength);
+            const ParaboloidFit& fit = *o.m1Surface.fit;
             const Eigen::VectorXd e = o.m1Surface.normalPerMode * z;
             double acc = 0;
             for (int i = 0; i < fit.pointCount(); ++i) {
                 const double res = e(i) - fit.modelNormal(i, b);
-                acc += o.m1Surface.weights[i] * res * res;
+                acc += fit.weights()[i] * res * res;
             }
             *surfaceRms = std::sqrt(acc);  // weights sum to 1
         }

@@ -13,6 +13,7 @@
 
 #include <Eigen/Dense>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,9 @@ struct ReflectorSurface {
     std::vector<std::string> names;
     Eigen::Matrix<double, kParaboloidParameters, Eigen::Dynamic> fitPerMode;  // BFP parameters per zeta_j
     Eigen::MatrixXd normalPerMode;       // points x nm: normal displacement per zeta_j
-    std::vector<SimTK::Vec3> points_S;   // on the nominal surface, in M1's vertex frame
-    std::vector<double> weights;         // aperture area (or 1), normalised to sum 1
+    /// The fit on the points (on the nominal surface, in M1's vertex frame;
+    /// weights: aperture area or 1, normalised to sum 1).
+    std::shared_ptr<const ParaboloidFit> fit;
     double bdf = 1;                      // beam deviation factor applied to the BFP decentre
 };
 

@@ -119,7 +119,7 @@ TEST(DeformedM1, BestFitOfTheModalStateEqualsADirectFitOfTheRecoveredPoints) {
         const Vec3 p0_S = ~d.optics.m1.X_BS * (se.X_LF * se.realisation.outputPositions_F[k]);
         u.push_back(p_S - p0_S);
     }
-    const ParaboloidFit fit(d.optics.m1Surface.points_S, d.optics.m1Surface.weights, kF1);
+    const ParaboloidFit& fit = *d.optics.m1Surface.fit;
     const ParaboloidParameters direct = fit.fit(u);
     double rms = 0;
     const ParaboloidMotion m = calcM1BestFit(*d.sys, d.optics, s, &rms);
