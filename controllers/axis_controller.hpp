@@ -7,10 +7,14 @@
 //   v_d = kp_p e_p + ki_p xp + ff_v r'          (clamped to the rate limit)
 //   e_v = v_d - w
 //   u   = kp_v (e_v + ki_v xv)
-//   tau = F(u) + ff_a J r''                      (F: the filter chain)
+//   tau = F(u) + ff_a (1 + e_J) J r''            (F: the filter chain; ff_a = 0
+//                                                 with velocity_only)
 //   tau clamped to the torque limit
 //   xp += T e_p, xv += T e_v                     (forward Euler; held while a
 //                                                 limit is active: anti-windup)
+// With a command prefilter P (sections on the reference), r, r' and r'' are
+// first replaced by P r, P r', P r''. The feedforward latency is the caller's:
+// it passes r' and r'' of the trajectory at t - latency (sim/servo.cpp).
 // The torque command then passes the drive stage (transport delay, first-order
 // lag), which is part of the plant model, not of this class.
 //
@@ -40,6 +44,7 @@ struct AxisInputs {
     double commandAcc = 0;    // rad/s^2
     double encoder = 0;       // rad
     double motorRate = 0;     // rad/s (load units)
+    double ffInertia = 0;     // kg m^2: J of this sample for the feedforward (0 = the controller's own)
 };
 
 class AxisController {
@@ -56,7 +61,13 @@ public:
     /// allocation; the controller itself is not changed.
     double step(const AxisInputs& in, double* x, bool* saturated = nullptr) const;
 
-    /// Number of controller states: 2 integrators + 2 per filter section.
+    /// Set the prefilter states of a state held elsewhere to their steady
+    /// state for constant references (a run starting at rest at `in`'s
+    /// command); call after preloadTorque, which clears them.
+    void preloadReference(const AxisInputs& in, double* x) const;
+
+    /// Number of controller states: 2 integrators + 2 per filter section +
+    /// 6 per prefilter section (position, rate and acceleration).
     int numStates() const { return static_cast<int>(x_.size()); }
 
     /// preloadTorque on a state held elsewhere (numStates() entries).
@@ -82,11 +93,16 @@ public:
     double samplePeriod() const { return T_; }
     double torqueLimit() const { return torqueLimit_; }
     double inertia() const { return inertia_; }
+    /// Effective acceleration-feedforward gain: ff_a, or 0 with velocity_only.
+    double accelerationGain() const { return cfg_.ffVelocityOnly ? 0.0 : cfg_.ffAcceleration; }
 
 private:
+    /// linearModel() without the prefilter.
+    lti::StateSpace coreLinearModel() const;
+
     AxisConfig cfg_;
     double T_, torqueLimit_, inertia_;
-    std::vector<Biquad> filters_;
+    std::vector<Biquad> filters_, prefilter_;
     Eigen::VectorXd x_;
     bool saturated_ = false;
 };

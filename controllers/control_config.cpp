@@ -19,6 +19,9 @@ constexpr double kMaxPositionKp = 1e6;     // 1/s
 constexpr double kMaxPositionKi = 1e9;     // 1/s^2
 constexpr double kMaxRateDegS = 1e5;       // deg/s
 constexpr double kMaxVelocityGain = 1e15;  // kp N m s/rad, ki 1/s
+constexpr double kMinInertiaError = -0.9;  // feedforward inertia (1 + e) J stays positive
+constexpr double kMaxInertiaError = 1.0;
+constexpr double kMaxLatencyS = 1.0;       // trajectory-to-drive latency
 
 FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
     n.rejectUnknownKeys({"type", "frequency_hz", "damping", "width_hz", "depth_db"});
@@ -59,9 +62,22 @@ AxisConfig parseAxis(const YamlNode& n, const std::string& name, double nyquistH
         for (std::size_t i = 0; i < f->size(); ++i) a.filters.push_back(parseFilter((*f)[i], nyquistHz));
     }
     if (auto ff = n.find("feedforward")) {
-        ff->rejectUnknownKeys({"velocity", "acceleration", "inertia_kgm2"});
+        ff->rejectUnknownKeys({"velocity", "acceleration", "inertia_kgm2", "inertia_error", "latency_s",
+                               "velocity_only", "inertia_follows_elevation", "prefilter"});
         a.ffVelocity = ff->getDoubleIn("velocity", 0.0, 0.0, 10.0);
         a.ffAcceleration = ff->getDoubleIn("acceleration", 0.0, 0.0, 10.0);
+        a.ffInertiaError = ff->getDoubleIn("inertia_error", 0.0, kMinInertiaError, kMaxInertiaError);
+        a.ffLatencyS = ff->getDoubleIn("latency_s", 0.0, 0.0, kMaxLatencyS);
+        a.ffVelocityOnly = ff->getBool("velocity_only", false);
+        a.ffInertiaFollowsElevation = ff->getBool("inertia_follows_elevation", false);
+        if (a.ffInertiaFollowsElevation && name != "az")
+            ff->at("inertia_follows_elevation").fail("applies to the azimuth axis only (its inertia depends on the elevation)");
+        if (a.ffInertiaFollowsElevation && a.inertia)
+            ff->at("inertia_follows_elevation").fail("needs inertia_kgm2: auto (the inertia is computed from the model)");
+        if (auto pf = ff->find("prefilter")) {
+            if (!pf->isSequence()) pf->fail("expected a list of filters");
+            for (std::size_t i = 0; i < pf->size(); ++i) a.prefilter.push_back(parseFilter((*pf)[i], nyquistHz));
+        }
         if (auto in = ff->find("inertia_kgm2")) {
             if (in->isScalar() && in->asString() == "auto") {
             } else {
@@ -91,6 +107,13 @@ std::string num(double v) {
     ss.precision(8);
     ss << v;
     return ss.str();
+}
+
+std::string filterYaml(const FilterConfig& f) {
+    if (f.type == FilterType::LowPass)
+        return "{type: lowpass, frequency_hz: " + num(f.frequencyHz) + ", damping: " + num(f.damping) + "}";
+    return "{type: notch, frequency_hz: " + num(f.frequencyHz) + ", width_hz: " + num(f.widthHz) +
+           ", depth_db: " + num(f.depthDb) + "}";
 }
 
 }  // namespace
@@ -138,17 +161,18 @@ std::string toYaml(const ControlConfig& c) {
         y << "      ki: " << num(a->velocityKi) << "        # 1/s\n";
         if (!a->filters.empty()) {
             y << "    filters:\n";
-            for (const auto& f : a->filters) {
-                if (f.type == FilterType::LowPass)
-                    y << "      - {type: lowpass, frequency_hz: " << num(f.frequencyHz) << ", damping: " << num(f.damping)
-                      << "}\n";
-                else
-                    y << "      - {type: notch, frequency_hz: " << num(f.frequencyHz) << ", width_hz: " << num(f.widthHz)
-                      << ", depth_db: " << num(f.depthDb) << "}\n";
-            }
+            for (const auto& f : a->filters) y << "      - " << filterYaml(f) << "\n";
         }
         y << "    feedforward:\n      velocity: " << num(a->ffVelocity) << "\n      acceleration: " << num(a->ffAcceleration)
           << "\n      inertia_kgm2: " << (a->inertia ? num(*a->inertia) : std::string("auto")) << "\n";
+        if (a->ffInertiaError != 0) y << "      inertia_error: " << num(a->ffInertiaError) << "\n";
+        if (a->ffLatencyS != 0) y << "      latency_s: " << num(a->ffLatencyS) << "\n";
+        if (a->ffVelocityOnly) y << "      velocity_only: true\n";
+        if (a->ffInertiaFollowsElevation) y << "      inertia_follows_elevation: true\n";
+        if (!a->prefilter.empty()) {
+            y << "      prefilter:\n";
+            for (const auto& f : a->prefilter) y << "        - " << filterYaml(f) << "\n";
+        }
         y << "    drive:\n      lag_s: " << num(a->lagS) << "\n      delay_s: " << num(a->delayS)
           << "\n      torque_limit_nm: " << (a->torqueLimit ? num(*a->torqueLimit) : std::string("model")) << "\n";
     }

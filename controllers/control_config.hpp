@@ -36,6 +36,19 @@ struct AxisConfig {
     double ffVelocity = 0;
     double ffAcceleration = 0;
     std::optional<double> inertia;  // J for the acceleration feedforward; empty = from the model
+    // Feedforward as implemented (docs/control.md, "Feedforward"): the
+    // acceleration feedforward uses (1 + ffInertiaError) J; the rate and
+    // acceleration are taken from the trajectory ffLatencyS earlier; with
+    // ffVelocityOnly the acceleration term is off whatever ffAcceleration
+    // says (also when a case switches feedforward on); with
+    // ffInertiaFollowsElevation (azimuth) J follows the commanded elevation.
+    double ffInertiaError = 0;      // fraction, in [-0.9, 1]
+    double ffLatencyS = 0;          // s, >= 0
+    bool ffVelocityOnly = false;
+    bool ffInertiaFollowsElevation = false;
+    /// Command shaper: second-order sections applied to the position, rate
+    /// and acceleration reference alike, before the loops and feedforward.
+    std::vector<FilterConfig> prefilter;
     // Drive torque stage.
     double lagS = 0;          // first-order lag time constant, s (0 = none)
     double delayS = 0;        // transport delay, s

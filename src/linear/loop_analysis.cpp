@@ -28,6 +28,8 @@ VelocityLoopModel buildVelocityLoop(const model::BuiltSystem& sys, const ServoPl
     a.ffVelocity = 1;
     a.ffAcceleration = 0;
     a.rateLimit = 0;
+    a.prefilter.clear();  // the command shaper is outside the loop: not part of G_v
+
     const ServoModel m = closeServo(sys, plant, c, axis);
     VelocityLoopModel v;
     v.axis = axis;

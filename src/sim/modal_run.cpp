@@ -296,12 +296,16 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress,
         linear::makeController(sys, control, "az", linear::axisInertia(sys, mm.eq.state, dAz)),
         linear::makeController(sys, control, "el", linear::axisInertia(sys, mm.eq.state, dEl))};
     std::array<std::array<double, kMaxControllerStates>, 2> xc{};
-    for (int k = 0; k < 2; ++k)
-        if (!setup.controllers[k].preloadTorque(hold[k], xc[k].data()))
+    const AxisCommands cmd0 = setup.commands(0.0);
+    for (int k = 0; k < 2; ++k) {
+        const bool preloaded = setup.controllers[k].preloadTorque(hold[k], xc[k].data());
+        setup.controllers[k].preloadReference(setup.controllerInputs(k, 0.0, cmd0), xc[k].data());
+        if (!preloaded)
             result.warnings.push_back(std::string(k ? "el" : "az") +
                                       ": neither the velocity nor the position loop integrates (ki = 0), so the "
                                       "controller cannot start at the holding torque: the run starts with a "
                                       "transient and the axis holds with a steady position error");
+    }
     for (const auto& w : p.warnings) result.warnings.push_back(w);
     result.modal.linearizeS = secondsSince(wall0);
     {
@@ -371,10 +375,7 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress,
         v.pe.xel = y0(mm.losXel) + y(mm.losXel) + Jcmd(0, 0) * dAzCmd + Jcmd(0, 1) * dElCmd;
         v.pe.el = y0(mm.losEl) + y(mm.losEl) + Jcmd(1, 0) * dAzCmd + Jcmd(1, 1) * dElCmd;
         for (int a = 0; a < 2; ++a) {
-            control::AxisInputs in;
-            in.command = v.cmd.position[a];
-            in.commandRate = v.cmd.rate[a];
-            in.commandAcc = v.cmd.acc[a];
+            control::AxisInputs in = setup.controllerInputs(a, t, v.cmd);
             in.encoder = v.encoder[a];
             in.motorRate = v.motorRate[a];
             v.torqueCommand[a] = setup.controllers[a].step(in, xc[a].data(), nullptr);

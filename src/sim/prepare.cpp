@@ -47,11 +47,14 @@ void checkPose(const CaseSpec& c, const model::ModelSpec& spec) {
 /// Storage bounds of the servo state in the Simbody State (servo.hpp).
 void checkControllerBounds(const control::ControlConfig& cfg, const std::string& file) {
     for (const control::AxisConfig* a : {&cfg.az, &cfg.el}) {
-        const int states = 2 + 2 * static_cast<int>(a->filters.size());
-        if (states > kMaxControllerStates)
+        if (static_cast<int>(a->filters.size()) > kMaxFilterSections)
             throw InputError(file, a->axis + ".filters",
                              std::to_string(a->filters.size()) + " filter sections; at most " +
-                                 std::to_string((kMaxControllerStates - 2) / 2) + " are supported");
+                                 std::to_string(kMaxFilterSections) + " are supported");
+        if (static_cast<int>(a->prefilter.size()) > kMaxPrefilterSections)
+            throw InputError(file, a->axis + ".feedforward.prefilter",
+                             std::to_string(a->prefilter.size()) + " prefilter sections; at most " +
+                                 std::to_string(kMaxPrefilterSections) + " are supported");
         const double periods = a->delayS / cfg.samplePeriod();
         if (periods > kMaxDelaySamples)
             throw InputError(file, a->axis + ".delay_s",

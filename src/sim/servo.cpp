@@ -19,6 +19,20 @@ void RunSetup::setDelays(const std::array<double, 2>& delays) {
     }
 }
 
+control::AxisInputs RunSetup::controllerInputs(int k, double t, const AxisCommands& atT) const {
+    control::AxisInputs in;
+    in.command = atT.position[k];
+    const double L = ffLatency[k];
+    const AxisCommands late = L > 0 ? commands(std::max(t - L, 0.0)) : atT;
+    in.commandRate = late.rate[k];
+    in.commandAcc = late.acc[k];
+    if (k == 0 && (azInertiaVsEl[0] != 0 || azInertiaVsEl[1] != 0 || azInertiaVsEl[2] != 0)) {
+        const double el = late.position[1];
+        in.ffInertia = azInertiaVsEl[0] + azInertiaVsEl[1] * std::cos(2 * el) + azInertiaVsEl[2] * std::sin(2 * el);
+    }
+    return in;
+}
+
 double RunState::applied(int k, double t) const {
     const double lag = setup->lag[k];
     if (lag <= 0) return input[k];
@@ -91,8 +105,10 @@ std::array<bool, 2> ServoEventHandler::start(SimTK::State& s, const RunSetup& se
     rs = RunState();
     rs.setup = &setup;
     std::array<bool, 2> ok{{true, true}};
+    const AxisCommands cmd0 = setup.commands(t0);
     for (int k = 0; k < 2; ++k) {
         ok[k] = setup.controllers[k].preloadTorque(hold[k], rs.controller[k].data());
+        setup.controllers[k].preloadReference(setup.controllerInputs(k, t0, cmd0), rs.controller[k].data());
         rs.history[k].fill(hold[k]);  // commands of samples -d-2 .. -1
         rs.input[k] = hold[k];
         rs.torqueAtSwitch[k] = hold[k];
@@ -140,10 +156,7 @@ void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTe
         std::array<double, 2> tau{{0, 0}};
         for (int k = 0; k < 2; ++k) {
             const model::DriveInfo& d = *drives_[k];
-            control::AxisInputs in;
-            in.command = cmd.position[k];
-            in.commandRate = cmd.rate[k];
-            in.commandAcc = cmd.acc[k];
+            control::AxisInputs in = su.controllerInputs(k, kSample * T, cmd);
             in.encoder = sys_.encoderAngle(s, d);
             in.motorRate = sys_.motorRate(s, d);
             bool sat = false;

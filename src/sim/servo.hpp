@@ -31,7 +31,9 @@ namespace boresight::sim {
 
 /// Storage bounds of the servo state (checked by prepareCase with a message
 /// naming the controller file).
-inline constexpr int kMaxControllerStates = 2 + 2 * 8;  // 8 filter sections per axis
+inline constexpr int kMaxFilterSections = 8;              // loop filter sections per axis
+inline constexpr int kMaxPrefilterSections = 4;           // command shaper sections per axis
+inline constexpr int kMaxControllerStates = 2 + 2 * kMaxFilterSections + 6 * kMaxPrefilterSections;
 inline constexpr int kMaxDelaySamples = 254;            // transport delay <= 254 control periods
 
 /// Commanded trajectory of both axes at time t: position, rate, acceleration.
@@ -61,6 +63,11 @@ struct RunSetup {
     std::array<int, 2> delaySamples{{0, 0}};      // d
     std::array<double, 2> delayFraction{{0, 0}};  // f, 0 <= f < 1
     std::array<double, 2> lag{{0, 0}};            // drive time constants, s (0 = none)
+    std::array<double, 2> ffLatency{{0, 0}};      // feedforward latency per axis, s
+    /// Azimuth feedforward inertia against the commanded elevation when
+    /// feedforward.inertia_follows_elevation is set: J(el) = c0 + c1 cos 2el
+    /// + c2 sin 2el (exact for a rigid elevation structure); all zero: off.
+    std::array<double, 3> azInertiaVsEl{{0, 0, 0}};
     CommandSource commands;
     SampleObserver observer;                      // may be empty
     std::vector<TorqueStep> torqueSteps;
@@ -70,6 +77,11 @@ struct RunSetup {
     /// Split a transport delay into d + f control periods (same rounding as
     /// lti::discretizeZoh).
     void setDelays(const std::array<double, 2>& delaysS);
+
+    /// The inputs of controller k at sample time t from the commands at t
+    /// (position) and at t - latency (rate, acceleration, and the elevation
+    /// the azimuth inertia follows), not before the start of the commands.
+    control::AxisInputs controllerInputs(int k, double t, const AxisCommands& atT) const;
 };
 
 /// The evolving servo state of a run, and its setup. Trivially copyable, so

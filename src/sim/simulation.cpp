@@ -165,6 +165,7 @@ struct Run::Impl {
         setup.controllers = {
             linear::makeController(sys, control, "az", linear::axisInertia(sys, s, sys.requireDrive("az"))),
             linear::makeController(sys, control, "el", linear::axisInertia(sys, s, sys.requireDrive("el")))};
+        if (control.az.ffInertiaFollowsElevation) setup.azInertiaVsEl = fitAzInertiaVsElevation(sys, s);
         const std::array<bool, 2> preloaded = tel.servo().start(s, setup, result.holdingTorque, 0.0);
         for (int k = 0; k < 2; ++k)
             if (!preloaded[k])
@@ -268,6 +269,27 @@ struct Run::Impl {
     }
 };
 
+// Three values (the state's elevation and 60 and 120 deg away) determine the
+// three coefficients exactly.
+std::array<double, 3> fitAzInertiaVsElevation(const model::BuiltSystem& sys, const SimTK::State& s0) {
+    const model::DriveInfo& az = sys.requireDrive("az");
+    const model::DriveInfo& el = sys.requireDrive("el");
+    const double el0 = sys.loadAngle(s0, el), rotor0 = sys.matter.getMobilizedBody(el.rotor).getOneQ(s0, 0);
+    Eigen::Matrix3d X;
+    Eigen::Vector3d J;
+    for (int i = 0; i < 3; ++i) {
+        const double dEl = i * M_PI / 3;
+        SimTK::State s = s0;
+        sys.matter.getMobilizedBody(el.load).setOneQ(s, 0, el0 + dEl);
+        sys.matter.getMobilizedBody(el.rotor).setOneQ(s, 0, rotor0 + el.spec.gearRatio * dEl);
+        sys.system.realize(s, SimTK::Stage::Position);
+        X.row(i) << 1.0, std::cos(2 * (el0 + dEl)), std::sin(2 * (el0 + dEl));
+        J(i) = linear::axisInertia(sys, s, az);
+    }
+    const Eigen::Vector3d c = X.fullPivLu().solve(J);
+    return {c(0), c(1), c(2)};
+}
+
 linear::Equilibrium findRunEquilibrium(const TelescopeSystem& tel, const RunSetup& setup) {
     const model::BuiltSystem& sys = tel.built();
     SimTK::State s0 = sys.defaultState();
@@ -300,6 +322,7 @@ RunSetup makeRunSetup(const PreparedCase& p) {
     RunSetup setup;
     setup.samplePeriod = control.samplePeriod();
     setup.lag = {control.az.lagS, control.el.lagS};
+    setup.ffLatency = {control.az.ffLatencyS, control.el.ffLatencyS};
     setup.setDelays({control.az.delayS, control.el.delayS});
     setup.controllers = {linear::makeController(sys, control, "az", 0.0),
                          linear::makeController(sys, control, "el", 0.0)};
@@ -349,6 +372,7 @@ Run::Run(const PreparedCase& p, const RunSnapshot& saved) : impl_(std::make_uniq
     const control::ControlConfig& control = *p.control;
     r.setup.controllers = {linear::makeController(r.sys, control, "az", saved.inertia[0]),
                            linear::makeController(r.sys, control, "el", saved.inertia[1])};
+    r.setup.azInertiaVsEl = saved.azInertiaVsEl;
     SimTK::State s = saved.state;
     r.tel.runState().upd(s).setup = &r.setup;
     r.initIntegrator(s, saved.nextStepSize);
@@ -372,6 +396,7 @@ RunSnapshot Run::snapshot() const {
     snap.statX = r.recorder.statX();
     snap.nextStepSize = r.integ->getPredictedNextStepSize();
     snap.inertia = r.inertias();
+    snap.azInertiaVsEl = r.setup.azInertiaVsEl;
     snap.wallS = r.wallNow();
     return snap;
 }

@@ -93,6 +93,7 @@ struct RunSnapshot {
     std::array<std::vector<double>, 6> statX;
     double nextStepSize = 0;                     // the integrator's predicted next step
     std::array<double, 2> inertia{{0, 0}};       // feedforward axis inertias of the run, kg m^2
+    std::array<double, 3> azInertiaVsEl{{0, 0, 0}};  // RunSetup::azInertiaVsEl of the run
     double wallS = 0;
 };
 
@@ -100,6 +101,11 @@ struct RunSnapshot {
 /// and lags, controllers (with placeholder feedforward inertias: the axis
 /// inertias need the equilibrium), commands, torque steps, wind. No observer.
 RunSetup makeRunSetup(const PreparedCase& p);
+
+/// The azimuth feedforward inertia against the elevation (RunSetup::
+/// azInertiaVsEl): J_az(el) = c0 + c1 cos 2el + c2 sin 2el, the rigid-axis
+/// inertia (linear::axisInertia) with the elevation joint of `s` turned.
+std::array<double, 3> fitAzInertiaVsElevation(const model::BuiltSystem& sys, const SimTK::State& s);
 
 /// The static equilibrium a run starts from: the start pose of the run's
 /// commands, with the run's forces at t = 0 acting (a torque step at t = 0,

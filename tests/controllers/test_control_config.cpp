@@ -67,6 +67,51 @@ TEST(ControlConfig, InvalidValuesNameFileAndKey) {
     expectError(replace(kValid, "sample_rate_hz: 200", "sample_rate_hz: 0"), "sample_rate_hz", "must be in");
 }
 
+TEST(ControlConfig, FeedforwardImperfectionsParseAndRoundTrip) {
+    ControlConfig c = parse(replace(kValid, "inertia_kgm2: auto}",
+                                    "inertia_kgm2: auto, inertia_error: -0.05, latency_s: 0.004, velocity_only: true,\n"
+                                    "                  prefilter: [{type: notch, frequency_hz: 2.5, width_hz: 1, depth_db: 20}]}"));
+    EXPECT_EQ(c.el.ffInertiaError, -0.05);
+    EXPECT_EQ(c.el.ffLatencyS, 0.004);
+    EXPECT_TRUE(c.el.ffVelocityOnly);
+    ASSERT_EQ(c.el.prefilter.size(), 1u);
+    EXPECT_EQ(c.az.ffLatencyS, 0.0);  // defaults: exact, on time
+    EXPECT_EQ(c.az.ffInertiaError, 0.0);
+    EXPECT_FALSE(c.az.ffVelocityOnly);
+    EXPECT_FALSE(c.az.ffInertiaFollowsElevation);
+    ControlConfig r = parse(toYaml(c));
+    EXPECT_EQ(r.el.ffInertiaError, -0.05);
+    EXPECT_EQ(r.el.ffLatencyS, 0.004);
+    EXPECT_TRUE(r.el.ffVelocityOnly);
+    ASSERT_EQ(r.el.prefilter.size(), 1u);
+    EXPECT_EQ(r.el.prefilter[0].depthDb, 20);
+}
+
+TEST(ControlConfig, BadFeedforwardValuesNameFileAndKey) {
+    const std::string ff = "inertia_kgm2: auto}";
+    expectError(replace(kValid, ff, "inertia_kgm2: auto, latency_s: .nan}"), "axes.el.feedforward.latency_s",
+                "expected a number");
+    expectError(replace(kValid, ff, "inertia_kgm2: auto, latency_s: -0.001}"), "axes.el.feedforward.latency_s",
+                "must be in [0, 1]");
+    expectError(replace(kValid, ff, "inertia_kgm2: auto, inertia_error: -1.5}"), "axes.el.feedforward.inertia_error",
+                "must be in [-0.9, 1]");
+    expectError(replace(kValid, ff, "inertia_kgm2: auto, inertia_follows_elevation: true}"),
+                "axes.el.feedforward.inertia_follows_elevation", "azimuth axis only");
+    expectError(replace(kValid, ff, "inertia_kgm2: auto, prefilter: [{type: notch, frequency_hz: 2}]}"),
+                "axes.el.feedforward.prefilter[0]", "width_hz");
+}
+
+TEST(ControlConfig, CliReportsNanLatencyWithExitCode2) {
+    testing::TempDir dir;
+    const std::string bad =
+        dir.write("ctl.yaml", replace(kValid, "inertia_kgm2: auto}", "inertia_kgm2: auto, latency_s: .nan}")).string();
+    testing::CliResult r =
+        testing::runCli({"margins", testing::sourcePath("models/atlast50/atlast50.urdf"), "--control", bad});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("ctl.yaml"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("axes.el.feedforward.latency_s"), std::string::npos) << r.err;
+}
+
 TEST(ControlConfig, CliReportsBadControlFileWithExitCode2) {
     testing::TempDir dir;
     const std::string bad = dir.write("ctl.yaml", replace(kValid, "kp: 9.0e9", "kp: -1")).string();
