@@ -22,6 +22,64 @@ constexpr double kMaxVelocityGain = 1e15;  // kp N m s/rad, ki 1/s
 constexpr double kMinInertiaError = -0.9;  // feedforward inertia (1 + e) J stays positive
 constexpr double kMaxInertiaError = 1.0;
 constexpr double kMaxLatencyS = 1.0;       // trajectory-to-drive latency
+constexpr double kMaxTorqueNm = 1e12;      // friction, ripple and noise torques
+constexpr double kMaxViscous = 1e15;       // N m s/rad
+constexpr double kMaxVelocityDegS = 1e3;   // Stribeck and smoothing velocities
+// Smoothing velocity of the Coulomb term: well below the sidereal rate
+// (0.0042 deg/s), so that tracking is in full sliding friction, and not so
+// small that the friction's slope at rest, F/w_e, makes the integrator crawl.
+constexpr double kDefaultSmoothingDegS = 1e-4;
+constexpr int kMaxEncoderBits = 40;
+
+FrictionConfig parseFriction(const YamlNode& n) {
+    n.rejectUnknownKeys({"coulomb_nm", "breakaway_nm", "stribeck_velocity_deg_s", "viscous_nm_s_per_rad",
+                         "smoothing_velocity_deg_s"});
+    FrictionConfig f;
+    f.coulombNm = n.getDoubleIn("coulomb_nm", 0.0, 0.0, kMaxTorqueNm);
+    f.breakawayNm = n.getDoubleIn("breakaway_nm", f.coulombNm, 0.0, kMaxTorqueNm);
+    if (f.breakawayNm < f.coulombNm)
+        n.at("breakaway_nm").fail("must be >= coulomb_nm (" + formatGeneral(f.coulombNm) + " N m): the static torque is the larger");
+    f.viscous = n.getDoubleIn("viscous_nm_s_per_rad", 0.0, 0.0, kMaxViscous);
+    f.smoothingVelocity = units::degToRad(n.getDoubleIn("smoothing_velocity_deg_s", kDefaultSmoothingDegS, 1e-9, kMaxVelocityDegS));
+    if (f.breakawayNm > f.coulombNm) {
+        f.stribeckVelocity = units::degToRad(n.getDoubleIn("stribeck_velocity_deg_s", 1e-9, kMaxVelocityDegS));
+        if (!(f.smoothingVelocity < f.stribeckVelocity))
+            n.at("stribeck_velocity_deg_s")
+                .fail("must be above smoothing_velocity_deg_s (" + formatGeneral(units::radToDeg(f.smoothingVelocity)) +
+                      " deg/s), or the breakaway peak is smoothed away");
+    } else if (n.has("stribeck_velocity_deg_s")) {
+        n.at("stribeck_velocity_deg_s").fail("applies only with breakaway_nm above coulomb_nm");
+    }
+    return f;
+}
+
+RippleConfig parseRipple(const YamlNode& n) {
+    n.rejectUnknownKeys({"amplitude_nm", "fraction", "per_revolution", "frequency_hz", "phase_deg"});
+    RippleConfig r;
+    r.amplitudeNm = n.getDoubleIn("amplitude_nm", 0.0, 0.0, kMaxTorqueNm);
+    r.fraction = n.getDoubleIn("fraction", 0.0, 0.0, 1.0);
+    const bool perRev = n.has("per_revolution"), perTime = n.has("frequency_hz");
+    if (perRev == perTime) n.fail("give exactly one of per_revolution (cycles per motor revolution) and frequency_hz");
+    if (perRev) r.perRevolution = n.getDoubleIn("per_revolution", 1e-6, 1e9);
+    else r.frequencyHz = n.getDoubleIn("frequency_hz", 1e-6, kMaxFrequencyHz);
+    r.phase = units::degToRad(n.getDoubleIn("phase_deg", 0.0, -360.0, 360.0));
+    return r;
+}
+
+EncoderConfig parseEncoder(const YamlNode& n) {
+    n.rejectUnknownKeys({"bits", "noise_arcsec", "rate_noise_deg_s"});
+    EncoderConfig e;
+    if (auto b = n.find("bits")) {
+        const long long bits = b->asInt();
+        if (bits < 1 || bits > kMaxEncoderBits)
+            b->fail("must be a whole number of bits per turn in [1, " + std::to_string(kMaxEncoderBits) + "] (got " +
+                    std::to_string(bits) + "); leave the key out for an ideal encoder");
+        e.bits = static_cast<int>(bits);
+    }
+    e.noise = units::arcsecToRad(n.getDoubleIn("noise_arcsec", 0.0, 0.0, 1e6));
+    e.rateNoise = units::degToRad(n.getDoubleIn("rate_noise_deg_s", 0.0, 0.0, kMaxVelocityDegS));
+    return e;
+}
 
 FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
     n.rejectUnknownKeys({"type", "frequency_hz", "damping", "width_hz", "depth_db"});
@@ -45,7 +103,7 @@ FilterConfig parseFilter(const YamlNode& n, double nyquistHz) {
 }
 
 AxisConfig parseAxis(const YamlNode& n, const std::string& name, double nyquistHz) {
-    n.rejectUnknownKeys({"position", "velocity", "filters", "feedforward", "drive"});
+    n.rejectUnknownKeys({"position", "velocity", "filters", "feedforward", "drive", "encoder"});
     AxisConfig a;
     a.axis = name;
     const YamlNode pos = n.at("position");
@@ -88,7 +146,14 @@ AxisConfig parseAxis(const YamlNode& n, const std::string& name, double nyquistH
         }
     }
     const YamlNode drive = n.at("drive");
-    drive.rejectUnknownKeys({"lag_s", "delay_s", "torque_limit_nm"});
+    drive.rejectUnknownKeys({"lag_s", "delay_s", "torque_limit_nm", "friction", "ripple", "torque_noise_nm"});
+    if (auto fr = drive.find("friction")) a.friction = parseFriction(*fr);
+    if (auto rp = drive.find("ripple")) {
+        if (!rp->isSequence()) rp->fail("expected a list of ripple terms");
+        for (std::size_t i = 0; i < rp->size(); ++i) a.ripple.push_back(parseRipple((*rp)[i]));
+    }
+    a.torqueNoiseNm = drive.getDoubleIn("torque_noise_nm", 0.0, 0.0, kMaxTorqueNm);
+    if (auto en = n.find("encoder")) a.encoder = parseEncoder(*en);
     a.lagS = drive.getDoubleIn("lag_s", 0.0, 0.0, 10.0);
     a.delayS = drive.getDoubleIn("delay_s", 0.0, 0.0, 10.0);
     if (auto tl = drive.find("torque_limit_nm")) {
@@ -175,6 +240,31 @@ std::string toYaml(const ControlConfig& c) {
         }
         y << "    drive:\n      lag_s: " << num(a->lagS) << "\n      delay_s: " << num(a->delayS)
           << "\n      torque_limit_nm: " << (a->torqueLimit ? num(*a->torqueLimit) : std::string("model")) << "\n";
+        const FrictionConfig& f = a->friction;
+        if (f.enabled()) {
+            y << "      friction: {coulomb_nm: " << num(f.coulombNm) << ", breakaway_nm: " << num(f.breakawayNm);
+            if (f.breakawayNm > f.coulombNm)
+                y << ", stribeck_velocity_deg_s: " << num(units::radToDeg(f.stribeckVelocity));
+            y << ", viscous_nm_s_per_rad: " << num(f.viscous)
+              << ", smoothing_velocity_deg_s: " << num(units::radToDeg(f.smoothingVelocity)) << "}\n";
+        }
+        if (!a->ripple.empty()) {
+            y << "      ripple:\n";
+            for (const RippleConfig& r : a->ripple) {
+                y << "        - {amplitude_nm: " << num(r.amplitudeNm) << ", fraction: " << num(r.fraction) << ", ";
+                if (r.perRevolution > 0) y << "per_revolution: " << num(r.perRevolution);
+                else y << "frequency_hz: " << num(r.frequencyHz);
+                y << ", phase_deg: " << num(units::radToDeg(r.phase)) << "}\n";
+            }
+        }
+        if (a->torqueNoiseNm > 0) y << "      torque_noise_nm: " << num(a->torqueNoiseNm) << "\n";
+        const EncoderConfig& e = a->encoder;
+        if (e.bits > 0 || e.noise > 0 || e.rateNoise > 0) {
+            y << "    encoder:\n";
+            if (e.bits > 0) y << "      bits: " << e.bits << "\n";
+            y << "      noise_arcsec: " << num(units::radToArcsec(e.noise)) << "\n";
+            y << "      rate_noise_deg_s: " << num(units::radToDeg(e.rateNoise)) << "\n";
+        }
     }
     return y.str();
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/drive_effects.hpp"
 #include "src/common/yaml_util.hpp"
 
 namespace boresight::control {
@@ -53,6 +54,15 @@ struct AxisConfig {
     double lagS = 0;          // first-order lag time constant, s (0 = none)
     double delayS = 0;        // transport delay, s
     std::optional<double> torqueLimit;  // N m; empty = the model's bs:drive torque_limit
+    // Drive and sensor non-idealities (docs/control.md, "Drive non-idealities"), all off by default.
+    FrictionConfig friction;            // bearing friction on the axis
+    std::vector<RippleConfig> ripple;   // torque ripple and cogging
+    double torqueNoiseNm = 0;           // white torque noise, RMS, held over each sample
+    EncoderConfig encoder;              // resolution and noise; motor-rate sensor noise
+
+    /// Any of the non-idealities that act as forces on the structure
+    /// (friction, ripple): the nonlinear solver only.
+    bool hasDriveForces() const { return friction.enabled() || !ripple.empty(); }
 };
 
 struct ControlConfig {

@@ -176,6 +176,13 @@ ServoPlant buildServoPlant(const model::BuiltSystem& sys, const control::Control
     ServoPlant p;
     p.equilibrium = findEquilibrium(sys, pose);
     p.mechanics = linearizeMechanics(sys, p.equilibrium.state);
+    // The viscous part of the bearing friction, linearised exactly (Coulomb,
+    // Stribeck and ripple are not linear: docs/control.md).
+    for (const char* axis : {"az", "el"})
+        if (const double b = control.axis(axis).friction.viscous; b > 0) {
+            const int i = axisDof(sys, p.equilibrium.state, sys.requireDrive(axis));
+            p.mechanics.D(i, i) += b;
+        }
     PlantExtras ex = extra;
     for (auto& in : ex.inputs)
         if (in.force.size() == 0 && in.body.isValid()) {

@@ -376,12 +376,12 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress,
         v.pe.el = y0(mm.losEl) + y(mm.losEl) + Jcmd(1, 0) * dAzCmd + Jcmd(1, 1) * dElCmd;
         for (int a = 0; a < 2; ++a) {
             control::AxisInputs in = setup.controllerInputs(a, t, v.cmd);
-            in.encoder = v.encoder[a];
-            in.motorRate = v.motorRate[a];
+            in.encoder = setup.measuredEncoder(a, k, v.encoder[a]);
+            in.motorRate = setup.measuredRate(a, k, v.motorRate[a]);
             v.torqueCommand[a] = setup.controllers[a].step(in, xc[a].data(), nullptr);
             std::vector<double>& h = history[a];
             const std::size_t cap = h.size();
-            h[static_cast<std::size_t>(k % static_cast<long>(cap))] = v.torqueCommand[a];
+            h[static_cast<std::size_t>(k % static_cast<long>(cap))] = v.torqueCommand[a] + setup.torqueNoiseAt(a, k);
             // The command that takes effect in this period: sample k - d.
             command(a) = h[static_cast<std::size_t>((k + 1) % static_cast<long>(cap))] - hold[a];
             const bool immediate = setup.delayFraction[a] == 0 && !(setup.lag[a] > 0);

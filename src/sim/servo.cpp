@@ -33,6 +33,27 @@ control::AxisInputs RunSetup::controllerInputs(int k, double t, const AxisComman
     return in;
 }
 
+namespace {
+// Noise streams of the counter-based generator, per axis.
+constexpr std::uint64_t kStreamEncoder = 1, kStreamRate = 2, kStreamTorque = 3;
+std::uint64_t stream(int k, std::uint64_t s) { return 16 * static_cast<std::uint64_t>(k) + s; }
+}  // namespace
+
+double RunSetup::measuredEncoder(int k, long j, double angle) const {
+    const control::EncoderConfig& e = encoder[k];
+    if (e.noise > 0) angle += e.noise * control::gaussian(seed, stream(k, kStreamEncoder), j);
+    return control::quantise(angle, e.bits);
+}
+
+double RunSetup::measuredRate(int k, long j, double rate) const {
+    const control::EncoderConfig& e = encoder[k];
+    return e.rateNoise > 0 ? rate + e.rateNoise * control::gaussian(seed, stream(k, kStreamRate), j) : rate;
+}
+
+double RunSetup::torqueNoiseAt(int k, long j) const {
+    return torqueNoise[k] > 0 ? torqueNoise[k] * control::gaussian(seed, stream(k, kStreamTorque), j) : 0.0;
+}
+
 double RunState::applied(int k, double t) const {
     const double lag = setup->lag[k];
     if (lag <= 0) return input[k];
@@ -75,9 +96,22 @@ void DriveForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialV
                            SimTK::Vector& mobilityForces) const {
     const RunState& rs = slot_.get(s);
     if (!rs.setup) return;
+    const RunSetup& su = *rs.setup;
     const double t = s.getTime();
-    for (int k = 0; k < 2; ++k)
-        if (drives_[k]) sys_.addDriveTorque(s, *drives_[k], rs.applied(k, t), mobilityForces);
+    for (int k = 0; k < 2; ++k) {
+        if (!drives_[k]) continue;
+        const model::DriveInfo& d = *drives_[k];
+        double tau = rs.applied(k, t);
+        if (rs.running && !su.ripple[k].empty()) {
+            const double motorAngle = sys_.matter.getMobilizedBody(d.rotor).getOneQ(s, 0);  // motor side
+            tau += control::rippleTorque(su.ripple[k], motorAngle, t, tau);
+        }
+        sys_.addDriveTorque(s, d, tau, mobilityForces);
+        // Bearing friction between the axis and its parent, against the axis rate.
+        if (rs.running && su.friction[k].enabled())
+            sys_.matter.getMobilizedBody(d.load).applyOneMobilityForce(
+                s, 0, control::frictionTorque(su.friction[k], sys_.loadRate(s, d)), mobilityForces);
+    }
 }
 
 void ExternalTorques::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -115,6 +149,7 @@ std::array<bool, 2> ServoEventHandler::start(SimTK::State& s, const RunSetup& se
         rs.switchTime[k] = t0;
     }
     rs.sample = static_cast<long>(std::ceil(t0 / setup.samplePeriod - 1e-9));
+    rs.running = true;
     rs.switched = {rs.sample - 1, rs.sample - 1};
     return ok;
 }
@@ -157,13 +192,13 @@ void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTe
         for (int k = 0; k < 2; ++k) {
             const model::DriveInfo& d = *drives_[k];
             control::AxisInputs in = su.controllerInputs(k, kSample * T, cmd);
-            in.encoder = sys_.encoderAngle(s, d);
-            in.motorRate = sys_.motorRate(s, d);
+            in.encoder = su.measuredEncoder(k, kSample, sys_.encoderAngle(s, d));
+            in.motorRate = su.measuredRate(k, kSample, sys_.motorRate(s, d));
             bool sat = false;
             tau[k] = su.controllers[k].step(in, rs.controller[k].data(), &sat);
             rs.saturated[k] = sat;
             const long cap = su.delaySamples[k] + 2;
-            rs.history[k][static_cast<std::size_t>(((kSample % cap) + cap) % cap)] = tau[k];
+            rs.history[k][static_cast<std::size_t>(((kSample % cap) + cap) % cap)] = tau[k] + su.torqueNoiseAt(k, kSample);
         }
         ++rs.sample;
         for (int k = 0; k < 2; ++k) {

@@ -19,6 +19,7 @@
 #include <Simbody.h>
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -68,6 +69,20 @@ struct RunSetup {
     /// feedforward.inertia_follows_elevation is set: J(el) = c0 + c1 cos 2el
     /// + c2 sin 2el (exact for a rigid elevation structure); all zero: off.
     std::array<double, 3> azInertiaVsEl{{0, 0, 0}};
+    // Drive and sensor non-idealities per axis (docs/control.md).
+    std::array<control::FrictionConfig, 2> friction{};
+    std::array<std::vector<control::RippleConfig>, 2> ripple;
+    std::array<double, 2> torqueNoise{{0, 0}};    // N m RMS
+    std::array<control::EncoderConfig, 2> encoder{};
+    std::uint64_t seed = 1;                       // the case seed: the noise is a function of (seed, axis, sample)
+
+    /// What the encoder of axis k reads at sample j for the true angle:
+    /// noise added, then quantised.
+    double measuredEncoder(int k, long j, double angle) const;
+    /// What the motor-rate sensor of axis k reads at sample j.
+    double measuredRate(int k, long j, double rate) const;
+    /// Torque noise of axis k added to the command of sample j (N m).
+    double torqueNoiseAt(int k, long j) const;
     CommandSource commands;
     SampleObserver observer;                      // may be empty
     std::vector<TorqueStep> torqueSteps;
@@ -96,6 +111,7 @@ struct RunState {
     // input last changed, and when.
     std::array<double, 2> input{{0, 0}}, torqueAtSwitch{{0, 0}}, switchTime{{0, 0}};
     std::array<bool, 2> saturated{{false, false}};
+    bool running = false;                         // started: friction and ripple act (not while finding the equilibrium)
 
     /// Applied drive torque of axis k at time t (exact lag response).
     double applied(int k, double t) const;

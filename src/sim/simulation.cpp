@@ -323,6 +323,11 @@ RunSetup makeRunSetup(const PreparedCase& p) {
     setup.samplePeriod = control.samplePeriod();
     setup.lag = {control.az.lagS, control.el.lagS};
     setup.ffLatency = {control.az.ffLatencyS, control.el.ffLatencyS};
+    setup.friction = {control.az.friction, control.el.friction};
+    setup.ripple = {control.az.ripple, control.el.ripple};
+    setup.torqueNoise = {control.az.torqueNoiseNm, control.el.torqueNoiseNm};
+    setup.encoder = {control.az.encoder, control.el.encoder};
+    setup.seed = p.spec.seed;
     setup.setDelays({control.az.delayS, control.el.delayS});
     setup.controllers = {linear::makeController(sys, control, "az", 0.0),
                          linear::makeController(sys, control, "el", 0.0)};
