@@ -14,29 +14,33 @@ namespace boresight::viz {
 namespace {
 
 /// What the plot needs: time, and per axis (XEL, EL) and contribution
-/// (total, control, residual) the channel in rad with its static and dynamic value.
+/// (total, control, residual, total after the pointing model) the channel in
+/// rad with its static and dynamic value. The fourth is empty for a run
+/// directory written before the pointing model (not drawn).
 struct Trace {
     std::vector<double> t;
-    std::array<std::array<std::vector<double>, 3>, 2> v;
-    std::array<std::array<double, 3>, 2> staticRad{}, dynamicRad{};
+    std::array<std::array<std::vector<double>, 4>, 2> v;
+    std::array<std::array<double, 4>, 2> staticRad{}, dynamicRad{};
     double statsStart = 0;
 };
 
 constexpr const char* kPalette3[3] = {"#1f77b4", "#ff7f0e", "#2ca02c"};   // total, control, residual
 
-constexpr const char* kChannels[2][3] = {{"pe_xel", "ctrl_xel", "res_xel"}, {"pe_el", "ctrl_el", "res_el"}};
+constexpr const char* kChannels[2][4] = {{"pe_xel", "ctrl_xel", "res_xel", "pe_corrected_xel"},
+                                         {"pe_el", "ctrl_el", "res_el", "pe_corrected_el"}};
 
 void plotTrace(const Trace& tr, const std::string& title, const std::string& basePath) {
     Figure fig;
     fig.title = title;
     const char* axisName[2] = {"XEL", "EL"};
-    const char* what[3] = {"total", "control", "residual"};
+    const char* what[4] = {"total", "control", "residual", "after pointing model"};
     for (int a = 0; a < 2; ++a) {
         Panel p;
         p.title = std::string(axisName[a]) + " pointing error about its mean";
         p.xLabel = "time [s]";
         p.yLabel = std::string(axisName[a]) + " [arcsec]";
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < 4; ++k) {
+            if (tr.v[a][k].empty()) continue;
             Series s;
             char label[160];
             // + 0.0 and the rounding check keep "-0.00" out of the legend.
@@ -46,6 +50,11 @@ void plotTrace(const Trace& tr, const std::string& title, const std::string& bas
                           units::radToArcsec(tr.dynamicRad[a][k]), st + 0.0);
             s.label = label;
             s.lineWidth = k == 0 ? 1.6 : 1.1;
+            if (k == 3) {
+                s.color = "#000000";
+                s.dash = "dash";
+                s.lineWidth = 0.9;
+            }
             const auto& v = tr.v[a][k];
             // Decimate to at most ~4000 points for readable vector output.
             const std::size_t step = std::max<std::size_t>(1, tr.t.size() / 4000);
@@ -70,9 +79,9 @@ void writePointingPlot(const sim::RunResult& run, const std::string& title, cons
     Trace tr;
     tr.t = rec.channel("t");
     tr.statsStart = run.statsStart;
-    const sim::PointingStats* stats[3] = {&run.total, &run.control, &run.residual};
+    const sim::PointingStats* stats[4] = {&run.total, &run.control, &run.residual, &run.totalCorrected};
     for (int a = 0; a < 2; ++a)
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < 4; ++k) {
             tr.v[a][k] = rec.channel(kChannels[a][k]);
             const sim::SeriesStats& s = a == 0 ? stats[k]->xel : stats[k]->el;
             tr.staticRad[a][k] = s.staticValue;
@@ -84,9 +93,12 @@ void writePointingPlot(const sim::RunResult& run, const std::string& title, cons
 void writePointingPlot(const sim::RunDirectory& run, const std::string& title, const std::string& basePath) {
     Trace tr;
     tr.statsStart = run.summary.statsStart;
-    const sim::RunSummary::Axes* stats[3] = {&run.summary.total, &run.summary.control, &run.summary.residual};
+    const sim::RunSummary::Axes* stats[4] = {&run.summary.total, &run.summary.control, &run.summary.residual,
+                                             &run.summary.totalCorrected};
+    // A run directory from before the pointing model has no corrected channel.
+    const bool corrected = run.hasChannel(kChannels[0][3]) && std::isfinite(run.summary.totalCorrected.el.dynamic);
     for (int a = 0; a < 2; ++a)
-        for (int k = 0; k < 3; ++k) {
+        for (int k = 0; k < (corrected ? 4 : 3); ++k) {
             const sim::SeriesStats& s = a == 0 ? stats[k]->xel : stats[k]->el;
             tr.staticRad[a][k] = s.staticValue;
             tr.dynamicRad[a][k] = s.dynamic;
@@ -98,7 +110,7 @@ void writePointingPlot(const sim::RunDirectory& run, const std::string& title, c
         throw InputError(run.summaryPath, "statistics_window_s", "no statistics window (null)");
     tr.t = run.readChannel("t");
     for (int a = 0; a < 2; ++a)
-        for (int k = 0; k < 3; ++k) tr.v[a][k] = run.readChannel(kChannels[a][k]);
+        for (int k = 0; k < (corrected ? 4 : 3); ++k) tr.v[a][k] = run.readChannel(kChannels[a][k]);
     plotTrace(tr, title, basePath);
 }
 
@@ -123,7 +135,7 @@ void writeSpectraPlot(const sim::RunSpectra& sp, const std::vector<sim::RunMode>
     Figure fig;
     fig.title = title;
     const char* axisName[2] = {"XEL", "EL"};
-    const char* what[3] = {"total", "control", "residual"};
+    const char* what[4] = {"total", "control", "residual", "after pointing model"};
     const double a = units::radToArcsec(1.0);
     for (int ax = 0; ax < 2; ++ax) {
         Panel p;

@@ -12,7 +12,10 @@ namespace fs = std::filesystem;
 namespace boresight::campaign {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+// 1: the 18 raw figure columns; 2: + the 12 after the pointing model
+// (pe_corrected_*, residual_corrected_*), added to a version 1 file when it
+// is opened for writing.
+constexpr int kSchemaVersion = 2;
 
 const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (
@@ -53,6 +56,10 @@ CREATE TABLE IF NOT EXISTS cases (
   control_el_static REAL, control_el_dynamic REAL, control_el_peak REAL,
   residual_xel_static REAL, residual_xel_dynamic REAL, residual_xel_peak REAL,
   residual_el_static REAL, residual_el_dynamic REAL, residual_el_peak REAL,
+  pe_corrected_xel_static REAL, pe_corrected_xel_dynamic REAL, pe_corrected_xel_peak REAL,
+  pe_corrected_el_static REAL, pe_corrected_el_dynamic REAL, pe_corrected_el_peak REAL,
+  residual_corrected_xel_static REAL, residual_corrected_xel_dynamic REAL, residual_corrected_xel_peak REAL,
+  residual_corrected_el_static REAL, residual_corrected_el_dynamic REAL, residual_corrected_el_peak REAL,
   run_dir          TEXT,
   summary          TEXT
 );
@@ -118,11 +125,22 @@ private:
     sqlite3_stmt* st_ = nullptr;
 };
 
-std::string allColumns() {
+/// The figure parts, in column order; the summary.json key is PART_arcsec.
+const char* const kFigureParts[] = {"pe", "control", "residual", "pe_corrected", "residual_corrected"};
+constexpr int kVersion1Parts = 3;   // the parts a schema 1 file has
+
+/// Whether `column` (a figure column) exists in a file of `schemaVersion`.
+bool figureColumnExists(const std::string& column, int schemaVersion) {
+    return schemaVersion >= 2 || column.find("_corrected_") == std::string::npos;
+}
+
+/// The column list of SELECT and INSERT; a figure column a schema 1 file
+/// (read-only, not upgraded) lacks reads as NULL.
+std::string allColumns(int schemaVersion) {
     std::string s;
     auto add = [&](const std::string& c) { s += (s.empty() ? "" : ", ") + c; };
     for (const auto& c : kBaseColumns) add(c);
-    for (const auto& c : figureColumns()) add(c);
+    for (const auto& c : figureColumns()) add(figureColumnExists(c, schemaVersion) ? c : "NULL");
     for (const auto& c : kTailColumns) add(c);
     return s;
 }
@@ -233,7 +251,7 @@ CaseStatus parseCaseStatus(const std::string& text) {
 const std::vector<std::string>& figureColumns() {
     static const std::vector<std::string> cols = [] {
         std::vector<std::string> c;
-        for (const char* part : {"pe", "control", "residual"})
+        for (const char* part : kFigureParts)
             for (const char* coord : {"xel", "el"})
                 for (const char* stat : {"static", "dynamic", "peak"})
                     c.push_back(std::string(part) + "_" + coord + "_" + stat);
@@ -294,12 +312,22 @@ Database::Database(const std::string& path, bool readOnly) : path_(path) {
             exec(kSchema);
             auto v = getMeta("schema_version");
             if (!v) setMeta("schema_version", std::to_string(kSchemaVersion));
+            else if (*v == "1") {
+                // Upgrade: the columns after the pointing model (NULL for the cases run before).
+                transaction([&] {
+                    const std::vector<std::string>& cols = figureColumns();
+                    for (std::size_t i = kVersion1Parts * 6; i < cols.size(); ++i)
+                        exec("ALTER TABLE cases ADD COLUMN " + cols[i] + " REAL");
+                    setMeta("schema_version", "2");
+                });
+            }
         }
         auto v = getMeta("schema_version");
         if (!v) throw InputError(path, "", "not a boresight campaign database (no schema_version)");
         if (std::stoi(*v) > kSchemaVersion)
             throw InputError(path, "", "campaign database schema " + *v + " is newer than this boresight (" +
                                            std::to_string(kSchemaVersion) + ")");
+        schemaVersion_ = std::stoi(*v);
     } catch (...) {
         sqlite3_close(db_);
         db_ = nullptr;
@@ -343,14 +371,14 @@ void Database::setMeta(const std::string& key, const std::string& value) {
 }
 
 std::vector<CaseRow> Database::loadCases() {
-    Stmt s(db_, "SELECT " + allColumns() + " FROM cases ORDER BY seq, id");
+    Stmt s(db_, "SELECT " + allColumns(schemaVersion_) + " FROM cases ORDER BY seq, id");
     std::vector<CaseRow> rows;
     while (s.step()) rows.push_back(readRow(s));
     return rows;
 }
 
 std::optional<CaseRow> Database::findCase(const std::string& id) {
-    Stmt s(db_, "SELECT " + allColumns() + " FROM cases WHERE id = ?");
+    Stmt s(db_, "SELECT " + allColumns(schemaVersion_) + " FROM cases WHERE id = ?");
     s.bind(1, id);
     if (s.step()) return readRow(s);
     return std::nullopt;
@@ -359,7 +387,7 @@ std::optional<CaseRow> Database::findCase(const std::string& id) {
 void Database::putCase(const CaseRow& row) {
     std::string q;
     for (int i = 0; i < columnCount(); ++i) q += i ? ", ?" : "?";
-    Stmt s(db_, "INSERT OR REPLACE INTO cases(" + allColumns() + ") VALUES(" + q + ")");
+    Stmt s(db_, "INSERT OR REPLACE INTO cases(" + allColumns(schemaVersion_) + ") VALUES(" + q + ")");
     bindRow(s, row);
     s.step();
 }
@@ -419,9 +447,11 @@ void Database::recordResult(const std::string& id, const CaseResult& r) {
     s.bind(c++, get({"real_time_factor"}));
     s.bindTextOrNull(c++, r.runDir);
     s.bindTextOrNull(c++, sum.is_null() ? std::string() : sum.dump());
-    for (const char* part : {"pe_arcsec", "control_arcsec", "residual_arcsec"})
+    for (const char* part : kFigureParts) {
+        const std::string key = std::string(part) + "_arcsec";
         for (const char* coord : {"xel", "el"})
-            for (const char* stat : {"static", "dynamic", "peak"}) s.bind(c++, get({part, coord, stat}));
+            for (const char* stat : {"static", "dynamic", "peak"}) s.bind(c++, get({key.c_str(), coord, stat}));
+    }
     s.bind(c++, id);
     s.step();
 }

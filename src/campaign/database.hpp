@@ -42,7 +42,8 @@ struct CaseRow {
     std::optional<double> figure(const std::string& column) const;
 };
 
-/// The 18 figure columns: {pe,control,residual}_{xel,el}_{static,dynamic,peak}.
+/// The 30 figure columns: {pe,control,residual,pe_corrected,residual_corrected}_{xel,el}_{static,dynamic,peak}
+/// (the last two parts: after the pointing model, docs/pointing.md).
 const std::vector<std::string>& figureColumns();
 
 /// Fill the extracted key columns of `row` from its case JSON.
@@ -99,6 +100,7 @@ public:
 private:
     sqlite3* db_ = nullptr;
     std::string path_;
+    int schemaVersion_ = 0;   // of the file as opened (a read-only schema 1 file is not upgraded)
 };
 
 }  // namespace boresight::campaign

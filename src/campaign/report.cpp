@@ -50,6 +50,7 @@ struct Rec {
     double pe[2]{}, ctrl[2]{}, resid[2]{};   // dynamic XEL, EL
     double pePeak[2]{};
     double peStatic[2]{};
+    double peCorrected[2]{}, peCorrectedStatic[2]{};   // after the pointing model: dynamic, static
     double combined() const { return std::hypot(pe[0], pe[1]); }
 };
 
@@ -72,6 +73,8 @@ Rec makeRec(const CaseRow& r) {
         x.resid[k] = fig(r, "residual_" + c + "_dynamic");
         x.pePeak[k] = fig(r, "pe_" + c + "_peak");
         x.peStatic[k] = fig(r, "pe_" + c + "_static");
+        x.peCorrected[k] = fig(r, "pe_corrected_" + c + "_dynamic");
+        x.peCorrectedStatic[k] = fig(r, "pe_corrected_" + c + "_static");
     }
     return x;
 }
@@ -552,12 +555,15 @@ void scanTable(const std::vector<Rec>& recs, Writer& w, std::ostringstream& md) 
     t.caption = "Dynamic PE (RMS about the mean) of the scan cases: total line-of-sight error, position-control "
                 "contribution (encoder minus command) and residual (total minus control, formed in the time domain "
                 "before the RMS, so it can exceed the total), per pattern, feedforward setting and centre elevation; "
-                "means over cases sharing these (e.g. seeds). Peak = largest |PE| in the statistics window.";
+                "means over cases sharing these (e.g. seeds). Peak = largest |PE| in the statistics window. 'After "
+                "PM': the total after the pointing model (the repeatable gravity sag at the commanded elevation "
+                "removed, docs/pointing.md).";
     if (labelled) t.header.push_back("variant");
     for (const char* h : {"pattern", "feedforward", "EL [deg]"}) t.header.push_back(h);
     if (withWind) t.header.push_back("wind [m/s]");
-    for (const char* h : {"total XEL [arcsec]", "total EL [arcsec]", "control XEL [arcsec]", "control EL [arcsec]",
-                          "residual XEL [arcsec]", "residual EL [arcsec]", "peak XEL [arcsec]", "peak EL [arcsec]"})
+    for (const char* h : {"total XEL [arcsec]", "total EL [arcsec]", "after PM XEL [arcsec]", "after PM EL [arcsec]",
+                          "control XEL [arcsec]", "control EL [arcsec]", "residual XEL [arcsec]",
+                          "residual EL [arcsec]", "peak XEL [arcsec]", "peak EL [arcsec]"})
         t.header.push_back(h);
     for (const Variant& v : vs) {
         std::map<std::tuple<std::string, long long, int, long long>, std::vector<const Rec*>> groups;
@@ -576,6 +582,7 @@ void scanTable(const std::vector<Rec>& recs, Writer& w, std::ostringstream& md) 
             if (withWind) row.push_back(rs.front()->speed ? numberCell(*rs.front()->speed, 2) : textCell("-"));
             for (auto get : std::vector<std::function<double(const Rec&)>>{
                      [](const Rec& r) { return r.pe[0]; }, [](const Rec& r) { return r.pe[1]; },
+                     [](const Rec& r) { return r.peCorrected[0]; }, [](const Rec& r) { return r.peCorrected[1]; },
                      [](const Rec& r) { return r.ctrl[0]; }, [](const Rec& r) { return r.ctrl[1]; },
                      [](const Rec& r) { return r.resid[0]; }, [](const Rec& r) { return r.resid[1]; },
                      [](const Rec& r) { return r.pePeak[0]; }, [](const Rec& r) { return r.pePeak[1]; }})
@@ -593,9 +600,10 @@ void trackingTable(const std::vector<Rec>& recs, Writer& w, std::ostringstream& 
     t.id = "tracking";
     t.title = "Tracking cases without wind";
     t.caption = "Static PE (mean) and dynamic PE (RMS about the mean) with the control and residual contributions, per "
-                "case (excitations, overrides and other parameters as listed).";
+                "case (excitations, overrides and other parameters as listed). 'After PM': the static PE after the "
+                "pointing model (the repeatable gravity sag removed, docs/pointing.md).";
     for (const char* h : {"case", "parameters", "EL [deg]", "static XEL [arcsec]", "static EL [arcsec]",
-                          "PE XEL [arcsec]", "PE EL [arcsec]", "control XEL [arcsec]", "control EL [arcsec]",
+                          "static after PM XEL [arcsec]", "static after PM EL [arcsec]", "PE XEL [arcsec]", "PE EL [arcsec]", "control XEL [arcsec]", "control EL [arcsec]",
                           "residual XEL [arcsec]", "residual EL [arcsec]"})
         t.header.push_back(h);
     for (const Rec& r : recs) {
@@ -604,7 +612,8 @@ void trackingTable(const std::vector<Rec>& recs, Writer& w, std::ostringstream& 
         for (auto it = r.params.begin(); it != r.params.end(); ++it)
             params += (params.empty() ? "" : ", ") + it.key() + "=" + valueText(it.value());
         std::vector<Cell> row = {textCell(r.row->name), textCell(params.empty() ? "-" : params), numberCell(r.el, 1),
-                                 numberCell(r.peStatic[0], 4), numberCell(r.peStatic[1], 4)};
+                                 numberCell(r.peStatic[0], 4), numberCell(r.peStatic[1], 4),
+                                 numberCell(r.peCorrectedStatic[0], 4), numberCell(r.peCorrectedStatic[1], 4)};
         for (double f : {r.pe[0], r.pe[1], r.ctrl[0], r.ctrl[1], r.resid[0], r.resid[1]}) row.push_back(numberCell(f, 4));
         t.rows.push_back(row);
     }

@@ -147,6 +147,8 @@ std::string decompositionTable(const sim::RunResult& r) {
     row("total", r.total);
     row("control contribution", r.control);
     row("residual", r.residual);
+    row("total after the pointing model", r.totalCorrected);
+    row("residual after the pointing model", r.residualCorrected);
     return t.str();
 }
 
@@ -207,8 +209,10 @@ void stepWind(TourContext& t) {
              << " s with the first 20 s (wind ramp and settling) excluded; loads on every body with `bs:aero` "
                 "coefficients, relative to the body's own motion. Decomposition as BRIEF.md defines it "
                 "(control = encoder - command, residual = total - control, formed before the RMS):\n\n"
-             << decompositionTable(r) << "\nThe static values are the gravity sag and the mean wind load, "
-             << "removable by a pointing model. Budget allocation at EL 20 (BRIEF.md): 2.0 arcsec at 9 m/s.\n\n"
+             << decompositionTable(r) << "\nThe static values are the gravity sag and the mean wind load. The pointing "
+                "model (docs/pointing.md) removes the sag: after it the static value is the mean wind deflection, "
+                "and at a fixed pose the dynamic values do not change. Budget allocation at EL 20 (BRIEF.md): 2.0 "
+                "arcsec at 9 m/s.\n\n"
              << "![wind](wind_el20_pe.png)\n\nRun directory: [runs/wind-el20](runs/wind-el20) (summary.json, "
                 "timeseries.h5, case.resolved.yaml; `boresight export-csv runs/wind-el20` for CSV). Case: "
                 "[cases/wind-el20.yaml](cases/wind-el20.yaml).\n\n";
@@ -242,7 +246,9 @@ void stepScan(TourContext& t) {
              << decompositionTable(res["scan-el20"]) << "\nWith velocity and acceleration feedforward:\n\n"
              << decompositionTable(res["scan-el20-ff"])
              << "\nThe residual is the structure's response to the scan's accelerations, plus the change of gravity "
-                "sag over the pattern's elevation range (quasi-static, included by the dynamic-PE definition).\n\n"
+                "sag over the pattern's elevation range (quasi-static, included by the dynamic-PE definition). The "
+                "rows after the pointing model have that sag removed at each sample's commanded elevation "
+                "(docs/pointing.md, \"Pointing model\"): what the servo and the structure's dynamics leave.\n\n"
              << "![scan](scan_el20_ff_pe.png)\n\n![scan, no feedforward](scan_el20_pe.png)\n\n"
              << "Axis profiles: [scan_preview/scan_profiles.png](scan_preview/scan_profiles.png); runs in "
                 "[runs/](runs/).\n\n";

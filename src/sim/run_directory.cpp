@@ -94,6 +94,14 @@ RunSummary parseSummary(const std::string& path) {
     s.total = r.axes("pe_arcsec");
     s.control = r.axes("control_arcsec");
     s.residual = r.axes("residual_arcsec");
+    auto optionalAxes = [&](const char* key) {
+        if (s.json.contains(key)) return r.axes(key);
+        RunSummary::Axes a;
+        for (SeriesStats* st : {&a.xel, &a.el}) st->staticValue = st->dynamic = st->peak = kNaN;
+        return a;
+    };
+    s.totalCorrected = optionalAxes("pe_corrected_arcsec");
+    s.residualCorrected = optionalAxes("residual_corrected_arcsec");
     const nlohmann::json& window = r.at(s.json, "statistics_window_s", "");
     if (!window.is_array() || window.size() != 2)
         throw InputError(path, "statistics_window_s", "expected [start, end] in seconds");

@@ -39,6 +39,9 @@ struct RunSummary {
         SeriesStats xel, el;
     };
     Axes total, control, residual;           ///< pe_arcsec, control_arcsec, residual_arcsec
+    /// pe_corrected_arcsec, residual_corrected_arcsec (after the pointing
+    /// model); NaN for a summary written before they existed.
+    Axes totalCorrected, residualCorrected;
     double statsStart = 0, statsEnd = 0;     ///< statistics_window_s
     double simulatedS = 0, wallS = 0;        ///< sim_s, wall_s
     /// modes: the structure's modes the spectra plot marks (empty for a

@@ -131,6 +131,27 @@ nlohmann::json summaryJson(const CaseSpec& c, const RunResult& r) {
     j["pe_arcsec"] = statsJson(r.total);
     j["control_arcsec"] = statsJson(r.control);
     j["residual_arcsec"] = statsJson(r.residual);
+    // After the pointing model (docs/pointing.md, "Pointing model"); the
+    // control contribution is the same with and without it.
+    j["pe_corrected_arcsec"] = statsJson(r.totalCorrected);
+    j["residual_corrected_arcsec"] = statsJson(r.residualCorrected);
+    {
+        const PointingModel& pm = r.pointingModel;
+        auto terms = [](const std::array<double, 3>& c) {
+            return nlohmann::json{{"constant", units::radToArcsec(c[0])},
+                                  {"cos_el", units::radToArcsec(c[1])},
+                                  {"sin_el", units::radToArcsec(c[2])}};
+        };
+        nlohmann::json nodes = nlohmann::json::array();
+        for (std::size_t i = 0; i < pm.nodeElevation.size(); ++i)
+            nodes.push_back({{"elevation_deg", units::radToDeg(pm.nodeElevation[i])},
+                             {"xel", units::radToArcsec(pm.nodePe[i].xel)},
+                             {"el", units::radToArcsec(pm.nodePe[i].el)}});
+        j["pointing_model"] = {{"terms_arcsec", {{"xel", terms(pm.xel)}, {"el", terms(pm.el)}}},
+                               {"max_fit_residual_arcsec", units::radToArcsec(pm.maxFitResidual)},
+                               {"azimuth_deg", units::radToDeg(pm.azimuth)},
+                               {"nodes_arcsec", nodes}};
+    }
     j["statistics_window_s"] = {r.statsStart, r.statsEnd};
     j["initial_pe_arcsec"] = {{"xel", units::radToArcsec(r.initialPeXel)}, {"el", units::radToArcsec(r.initialPeEl)}};
     j["holding_torque_nm"] = {{"az", r.holdingTorque[0]}, {"el", r.holdingTorque[1]}};

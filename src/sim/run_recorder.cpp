@@ -13,15 +13,16 @@ namespace {
 const std::vector<std::string> kChannelNames = {
     "t",         "az_cmd",        "el_cmd",        "az_enc",    "el_enc", "az_motor_rate",
     "el_motor_rate", "az_torque_cmd", "el_torque_cmd", "az_torque", "el_torque", "pe_xel",
-    "pe_el",     "ctrl_xel",      "ctrl_el",       "res_xel",   "res_el"};
+    "pe_el",     "ctrl_xel",      "ctrl_el",       "res_xel",   "res_el", "pe_corrected_xel", "pe_corrected_el"};
 const std::vector<std::string> kChannelUnits = {"s",   "rad", "rad", "rad", "rad", "rad/s", "rad/s", "N m", "N m",
-                                                "N m", "N m", "rad", "rad", "rad", "rad",   "rad",   "rad"};
-constexpr std::size_t kChannels = 17;
+                                                "N m", "N m", "rad", "rad", "rad", "rad",   "rad",   "rad",
+                                                "rad", "rad"};
+constexpr std::size_t kChannels = 19;
 
 }  // namespace
 
 RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
-    : p_(p), outputEvery_(p.outputEvery), frameEvery_(p.frameEvery) {
+    : p_(p), pointingModel_(p.telescope->pointingModel()), outputEvery_(p.outputEvery), frameEvery_(p.frameEvery) {
     const double fs = 1.0 / p.samplePeriod();
     Recording& rec = result_.recording;
     rec.names = kChannelNames;
@@ -30,6 +31,7 @@ RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
     const std::size_t n = static_cast<std::size_t>(std::max(0.0, p.spec.durationS - p.spec.settlingS) * fs) + 2;
     statT_.reserve(n);
     for (auto& v : statX_) v.reserve(n);
+    for (auto& v : statModel_) v.reserve(n);
     const std::size_t expected = static_cast<std::size_t>(p.spec.durationS * fs / p.outputEvery) + 2;
     for (auto& ch : rec.channels) ch.reserve(expected);
     rec.frameNq = frameNq;
@@ -61,10 +63,14 @@ void RunRecorder::record(long k, const SampleValues& v, bool diverged) {
     const double T = p_.samplePeriod();
     const double ctrlXel = (v.encoder[0] - v.cmd.position[0]) * std::cos(v.cmd.position[1]);
     const double ctrlEl = v.encoder[1] - v.cmd.position[1];
+    // The pointing model at the commanded elevation (no azimuth term).
+    const pointing::SkyOffset model = pointingModel_.at(v.cmd.position[1]);
     if (!diverged && v.t >= p_.spec.settlingS - 1e-9 * T) {
         statT_.push_back(v.t);
         const double x[6] = {v.pe.xel, v.pe.el, ctrlXel, ctrlEl, v.pe.xel - ctrlXel, v.pe.el - ctrlEl};
         for (int i = 0; i < 6; ++i) statX_[i].push_back(x[i]);
+        statModel_[0].push_back(model.xel);
+        statModel_[1].push_back(model.el);
     }
     if (k % outputEvery_ == 0 || diverged) {
         const double vals[kChannels] = {v.t,
@@ -83,7 +89,9 @@ void RunRecorder::record(long k, const SampleValues& v, bool diverged) {
                                         ctrlXel,
                                         ctrlEl,
                                         v.pe.xel - ctrlXel,
-                                        v.pe.el - ctrlEl};
+                                        v.pe.el - ctrlEl,
+                                        v.pe.xel - model.xel,
+                                        v.pe.el - model.el};
         for (std::size_t i = 0; i < kChannels; ++i) result_.recording.channels[i].push_back(vals[i]);
     }
 }
@@ -94,9 +102,11 @@ void RunRecorder::addFrame(double t, const double* q) {
     rec.frameQ.insert(rec.frameQ.end(), q, q + rec.frameNq);
 }
 
-void RunRecorder::appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x) {
+void RunRecorder::appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x,
+                              const std::array<std::vector<double>, 2>& model) {
     statT_.insert(statT_.end(), t.begin(), t.end());
     for (int i = 0; i < 6; ++i) statX_[i].insert(statX_[i].end(), x[i].begin(), x[i].end());
+    for (int i = 0; i < 2; ++i) statModel_[i].insert(statModel_[i].end(), model[i].begin(), model[i].end());
 }
 
 RunResult RunRecorder::finish() {
@@ -107,6 +117,17 @@ RunResult RunRecorder::finish() {
     r.total = {stats(0), stats(1)};
     r.control = {stats(2), stats(3)};
     r.residual = {stats(4), stats(5)};
+    // After the pointing model: the modelled static PE at each sample's
+    // commanded elevation subtracted from the total and the residual (the
+    // control contribution, encoder minus command, does not change).
+    auto corrected = [&](int i, int m) {
+        std::vector<double> x(statX_[i].size());
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] = statX_[i][k] - statModel_[m][k];
+        return computeStats(statT_, x, r.statsStart, r.statsEnd);
+    };
+    r.totalCorrected = {corrected(0, 0), corrected(1, 1)};
+    r.residualCorrected = {corrected(4, 0), corrected(5, 1)};
+    r.pointingModel = pointingModel_;
     // The statistics samples are those of the window (recorded from settling on).
     r.spectra = calcRunSpectra(statT_, statX_);
     return std::move(r);

@@ -47,8 +47,11 @@ public:
     const RunResult& result() const { return result_; }
     const std::vector<double>& statT() const { return statT_; }
     const std::array<std::vector<double>, 6>& statX() const { return statX_; }
+    /// The pointing model at each statistics sample's commanded elevation (xel, el).
+    const std::array<std::vector<double>, 2>& statModel() const { return statModel_; }
     /// Append saved statistics samples (a resumed run).
-    void appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x);
+    void appendStats(const std::vector<double>& t, const std::array<std::vector<double>, 6>& x,
+                     const std::array<std::vector<double>, 2>& model);
 
     /// The statistics over the window after settling into the result, which
     /// is handed over (call once).
@@ -56,10 +59,12 @@ public:
 
 private:
     const PreparedCase& p_;
+    const PointingModel& pointingModel_;   // of p_'s telescope
     long outputEvery_ = 1, frameEvery_ = 0;
     RunResult result_;
     std::vector<double> statT_;
     std::array<std::vector<double>, 6> statX_;
+    std::array<std::vector<double>, 2> statModel_;
 };
 
 }  // namespace boresight::sim

@@ -335,7 +335,7 @@ Run::Run(const PreparedCase& p, const RunSnapshot& saved) : impl_(std::make_uniq
                                         part.recording.frameTime.end());
     r.result.recording.frameQ.insert(r.result.recording.frameQ.end(), part.recording.frameQ.begin(),
                                      part.recording.frameQ.end());
-    r.recorder.appendStats(saved.statT, saved.statX);
+    r.recorder.appendStats(saved.statT, saved.statX, saved.statModel);
     r.result.holdingTorque = part.holdingTorque;
     r.result.initialPeXel = part.initialPeXel;
     r.result.initialPeEl = part.initialPeEl;
@@ -370,6 +370,7 @@ RunSnapshot Run::snapshot() const {
     snap.partial.integratorRejected = r.rejectedBefore + r.integ->getNumErrorTestFailures();
     snap.statT = r.recorder.statT();
     snap.statX = r.recorder.statX();
+    snap.statModel = r.recorder.statModel();
     snap.nextStepSize = r.integ->getPredictedNextStepSize();
     snap.inertia = r.inertias();
     snap.wallS = r.wallNow();

@@ -64,6 +64,8 @@ struct RunResult {
     std::string error;                           // for diverged: what, when, where
     Recording recording;
     PointingStats total, control, residual;      // rad
+    PointingStats totalCorrected, residualCorrected;  // rad, after the pointing model (docs/pointing.md)
+    PointingModel pointingModel;                 // the one the corrected figures subtract
     double statsStart = 0, statsEnd = 0;         // s
     double simulatedS = 0, wallS = 0;
     long samples = 0;
@@ -91,6 +93,7 @@ struct RunSnapshot {
     RunResult partial;                           // recording, counters and fields so far
     std::vector<double> statT;                   // statistics samples so far
     std::array<std::vector<double>, 6> statX;
+    std::array<std::vector<double>, 2> statModel;  // the pointing model at the statistics samples
     double nextStepSize = 0;                     // the integrator's predicted next step
     std::array<double, 2> inertia{{0, 0}};       // feedforward axis inertias of the run, kg m^2
     double wallS = 0;

@@ -27,4 +27,9 @@ TelescopeSystem::TelescopeSystem(std::shared_ptr<const model::ModelSpec> spec) :
     optics_ = pointing::resolveOptics(*built_);
 }
 
+const PointingModel& TelescopeSystem::pointingModel() const {
+    std::call_once(pointingModelOnce_, [this] { pointingModel_ = calcPointingModel(*this); });
+    return pointingModel_;
+}
+
 }  // namespace boresight::sim

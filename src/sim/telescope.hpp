@@ -5,9 +5,11 @@
 // number of runs use it, one after another or at once, each with its own
 // States (see servo.hpp: all per-run data lives in the State).
 #include <memory>
+#include <mutex>
 
 #include "src/model/builder.hpp"
 #include "src/pointing/optics.hpp"
+#include "src/sim/pointing_model.hpp"
 #include "src/sim/servo.hpp"
 
 namespace boresight::sim {
@@ -25,6 +27,10 @@ public:
     const pointing::Optics& optics() const { return optics_; }
     const RunStateSlot& runState() const { return *slot_; }
     const ServoEventHandler& servo() const { return *servo_; }
+    /// The pointing model (pointing_model.hpp), computed at the first call
+    /// (equilibria at the elevation nodes; thread-safe) and kept. RunError if
+    /// an equilibrium is not found (the next call tries again).
+    const PointingModel& pointingModel() const;
 
 private:
     std::shared_ptr<const model::ModelSpec> spec_;
@@ -32,6 +38,8 @@ private:
     std::unique_ptr<model::BuiltSystem> built_;
     const ServoEventHandler* servo_ = nullptr;  // owned by the Simbody system
     pointing::Optics optics_;
+    mutable std::once_flag pointingModelOnce_;
+    mutable PointingModel pointingModel_;
 };
 
 }  // namespace boresight::sim

@@ -497,6 +497,7 @@ TEST(CampaignReport, WindBudgetAndScanTablesFromTheDatabase) {
             set("pe_el_dynamic", peEl);
             set("control_xel_dynamic", ctrlXel);
             set("residual_xel_dynamic", residXel);
+            set("pe_corrected_xel_dynamic", 0.75 * peXel);   // what a scan's pointing model leaves (made up)
             db.putCase(r);
         };
         for (double el : {20.0, 60.0})
@@ -565,9 +566,11 @@ TEST(CampaignReport, WindBudgetAndScanTablesFromTheDatabase) {
     EXPECT_EQ(s[1][0], "lissajous_daisy");
     EXPECT_EQ(s[1][1], "off");
     EXPECT_NEAR(std::stod(s[1][3]), 2.0, kTol);
-    EXPECT_NEAR(std::stod(s[1][5]), 1.5, kTol);
+    EXPECT_NEAR(std::stod(s[1][5]), 1.5, kTol);   // after the pointing model
+    EXPECT_NEAR(std::stod(s[1][7]), 1.5, kTol);   // control
     EXPECT_EQ(s[2][1], "on");
-    EXPECT_NEAR(std::stod(s[2][5]), 0.2, kTol);
+    EXPECT_NEAR(std::stod(s[2][5]), 0.75, kTol);
+    EXPECT_NEAR(std::stod(s[2][7]), 0.2, kTol);
     EXPECT_FALSE(fs::exists(t / "rep" / "tables" / "tracking.csv"));  // no tracking case without wind
     const std::string tex = boresight::testing::readText(t / "rep" / "tables" / "budget.tex");
     EXPECT_NE(tex.find("\\toprule"), std::string::npos);
