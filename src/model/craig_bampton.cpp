@@ -429,27 +429,95 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     const double s = out.participation;
     const double cj = s / nm;
 
-    // Largest kappa in (0, 1] leaving a valid rigid inertia on the reference.
+    // Two realisations of the mode bodies (docs/model-format.md, "How a
+    // superelement becomes bodies"): each needs I_j H_j = L_j and
+    // H_j' I_j H_j = 1, and leaves M_rr - sum I_j on the reference.
+    //  - proportional: I_j = c_j M_rr (scaled copies of the whole body);
+    //    sum = s M_rr.
+    //  - lean: I_j a point mass on the central axis of the momentum L_j
+    //    plus a disc about that axis for its pitch part, the two sharing the
+    //    modal mass; sum ~ the translational effective masses only.
+    // The proportional one is used when it is exact (kappa = 1); otherwise
+    // the one that stays exact, or is least scaled, on this reference.
     const SimTK::Vec3 ownFirst = own.getMass() * own.getMassCenter();
     const SimTK::Mat33 ownJ(own.getUnitInertia().asSymMat33() * own.getMass());
-    auto shareValid = [&](double kappa) {
+    struct Lean {
+        double m = 0;
+        SimTK::Vec3 p{0};
+        SimTK::Mat33 Jp{0};   // about p
+    };
+    std::vector<Lean> lean(nm);
+    bool leanPossible = true;
+    double leanMass = 0;
+    SimTK::Vec3 leanFirst(0);
+    SimTK::Mat33 leanJ(0);    // about F
+    {
+        const SimTK::Vec3 cc = c;
+        const SimTK::Mat33 Jc = J - m * ((~cc * cc) * SimTK::Mat33(1) - cc * ~cc);
+        const double jBar = std::max(1e-300, (Jc(0, 0) + Jc(1, 1) + Jc(2, 2)) / 3);
+        for (int j = 0; j < nm && leanPossible; ++j) {
+            const SimTK::Vec3 a(L(0, j), L(1, j), L(2, j)), b(L(3, j), L(4, j), L(5, j));
+            const double bn = b.norm();
+            const double an = a.norm();
+            if (!(bn > 0) || an * std::sqrt(m / jBar) > 1e6 * bn) {
+                leanPossible = false;   // (nearly) pure angular momentum: no point mass carries it
+                break;
+            }
+            const SimTK::Vec3 bh = b / bn;
+            Lean& l = lean[j];
+            l.p = SimTK::cross(b, a) / (bn * bn);       // central axis: a = p x b + (a.bh) bh
+            const double apar = ~a * bh;
+            const double x = std::abs(apar) * std::sqrt(m / jBar) / bn;   // balances m/M against jdisc/J
+            l.m = bn * bn * (1 + x);                    // |b|^2 / (1 - beta), beta = x / (1 + x)
+            if (x > 0) {
+                const double jd = apar * apar * (1 + x) / x;   // apar^2 / beta
+                l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * bh * ~bh);   // a disc about bh: jd, jd/2, jd/2
+            }
+            leanMass += l.m;
+            leanFirst += l.m * l.p;
+            leanJ += l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p);
+        }
+    }
+    auto proportionalValid = [&](double kappa) {
         const double f = 1 - kappa * s;
         return validRigid(own.getMass() + f * m, ownFirst + f * m * c, ownJ + f * J);
     };
-    double kappa = 1;
-    if (!referenceFixed && !shareValid(1.0)) {
+    auto leanValid = [&](double kappa) {
+        return validRigid(own.getMass() + m - kappa * leanMass, ownFirst + m * c - kappa * leanFirst,
+                          ownJ + J - kappa * leanJ);
+    };
+    // Largest kappa in (0, 1] leaving a valid rigid inertia on the reference.
+    auto largestKappa = [&](const auto& valid) {
+        if (valid(1.0)) return 1.0;
         double lo = 0, hi = 1;
         for (int it = 0; it < 60; ++it) {
             const double mid = 0.5 * (lo + hi);
-            (shareValid(mid) ? lo : hi) = mid;
+            (valid(mid) ? lo : hi) = mid;
         }
-        kappa = lo * (1 - kShareMargin);
+        return lo * (1 - kShareMargin);
+    };
+    double kappa = 1;
+    bool useLean = false;
+    if (!referenceFixed && !proportionalValid(1.0)) {
+        kappa = largestKappa(proportionalValid);
+        if (leanPossible) {
+            const double kLean = largestKappa(leanValid);
+            if (kLean > kappa) {
+                kappa = kLean;
+                useLean = true;
+            }
+        }
     }
     out.couplingScale = std::sqrt(kappa);
-    const double f = 1 - kappa * s;
-    if (referenceFixed && !shareValid(1.0)) {
+    if (referenceFixed && !proportionalValid(1.0)) {
         out.shareMass = 0;  // irrelevant on a site-fixed reference
+    } else if (useLean) {
+        out.shareMass = m - kappa * leanMass;
+        const SimTK::Vec3 first = m * c - kappa * leanFirst;
+        out.shareCom_F = std::abs(out.shareMass) > 1e-12 * m ? first / out.shareMass : c;
+        out.shareInertia_F = J - kappa * leanJ;
     } else {
+        const double f = 1 - kappa * s;
         out.shareMass = f * m;
         out.shareCom_F = c;
         out.shareInertia_F = f * J;
@@ -457,8 +525,31 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
 
     for (int j = 0; j < nm; ++j) {
         ModeBody b;
-        const double mj = kappa * cj * m;
-        const Eigen::Matrix<double, 6, 1> H = MrrInv * L.col(j) * (std::sqrt(kappa) / (kappa * cj));
+        SimTK::MassProperties mp_F;
+        Eigen::Matrix<double, 6, 1> H;
+        if (useLean) {
+            const Lean& l = lean[j];
+            const SimTK::Mat33 J_F = kappa * (l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p));
+            mp_F = SimTK::MassProperties(kappa * l.m, l.p, SimTK::Inertia(SimTK::SymMat33(J_F)));
+            // H = I^-1 (sqrt(kappa) L_j) for the body's spatial inertia I about F
+            // (the point mass alone is singular: its angular part is then 0).
+            const SimTK::Vec3 a(L(0, j), L(1, j), L(2, j)), bv(L(3, j), L(4, j), L(5, j));
+            const SimTK::Vec3 bh = bv / bv.norm();
+            const double apar = ~a * bh;
+            const double jd = l.Jp.trace() > 0 ? (~bh * (l.Jp * bh)) : 0;
+            const SimTK::Vec3 w = jd > 0 ? SimTK::Vec3(apar / jd * bh) : SimTK::Vec3(0);
+            const SimTK::Vec3 vc = bv / l.m;
+            const SimTK::Vec3 v0 = vc - SimTK::cross(w, l.p);   // velocity of the point at F's origin
+            const double sc = std::sqrt(kappa) / kappa;
+            for (int k = 0; k < 3; ++k) {
+                H(k) = sc * w[k];
+                H(3 + k) = sc * v0[k];
+            }
+        } else {
+            const double mj = kappa * cj * m;
+            H = MrrInv * L.col(j) * (std::sqrt(kappa) / (kappa * cj));
+            mp_F = SimTK::MassProperties(mj, c, SimTK::Inertia(SimTK::SymMat33(kappa * cj * J)));
+        }
         const SimTK::Vec3 wv(H(0), H(1), H(2)), v(H(3), H(4), H(5));
         const double wn = wv.norm();
         const double size = std::max(1.0, (c.norm() + std::sqrt(J.trace() / m)));
@@ -475,7 +566,6 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
             X_FA = SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis), point);
         }
         b.X_FA = X_FA;
-        const SimTK::MassProperties mp_F(mj, c, SimTK::Inertia(SimTK::SymMat33(kappa * cj * J)));
         b.massProps_A = mp_F.calcTransformedMassProps(X_FA);
         out.modes.push_back(b);
     }

@@ -310,7 +310,8 @@ TEST(Superelement, ModesCoupledToAMovingReference) {
     // Hub mass and inertia 50x, 10x and 1x the beam's (m, m L^2 / 3 about the
     // root): the coupled bending modes lie between pinned-free and clamped.
     // Exact realisation (coupling scale 1) needs a hub heavy enough to carry
-    // M_rr (1 - s); the lighter hubs are measured and reported only.
+    // what the mode bodies take from M_rr; the lightest hub is measured and
+    // reported only.
     constexpr double kCoupledTol = 0.01;
     const double m = kRho * kA * kL;
     const double beamIzz = m * kL * kL / 3;
@@ -328,7 +329,9 @@ TEST(Superelement, ModesCoupledToAMovingReference) {
         for (int k = 1; k <= 4; ++k)
             std::cout << "[ measured ]   mode " << k + 1 << ": superelement " << fa[k] << " Hz, bs:beam(40) " << fb[k]
                       << " Hz (" << 100 * (fa[k] / fb[k] - 1) << " %)\n";
-        if (factor == 50.0) {
+        // 50x: the proportional mode bodies are exact; 10x: only the lean ones
+        // (point masses and discs, which leave more of the mass on the hub).
+        if (factor >= 10.0) {
             EXPECT_EQ(scale, 1.0);
             for (int k = 1; k <= 3; ++k) EXPECT_NEAR(fa[k] / fb[k], 1.0, kCoupledTol) << "mode " << k + 1;
         }
