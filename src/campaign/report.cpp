@@ -14,6 +14,7 @@
 
 #include "src/common/format.hpp"
 #include "controllers/control_config.hpp"
+#include "controllers/control_overrides.hpp"
 #include "src/campaign/database.hpp"
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
@@ -196,7 +197,7 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
                   Writer& w, std::ostringstream& md) {
     struct Structure {
         std::string label, modelPath, controlPath;
-        std::vector<std::string> overrides;
+        std::vector<std::string> overrides, controlOverrides;
         std::vector<double> elevations;
         double azimuthDeg = 0;
         std::string error;
@@ -208,16 +209,18 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
         if (!r.elevationDeg) continue;
         try {
             sim::CaseSpec c = parseCaseText(r.caseYaml, (fs::path(sweepDir) / (base + "#" + r.id)).string(), sweepDir);
-            nlohmann::json key = {c.modelPath, c.controlPath, c.overrides};
+            nlohmann::json key = {c.modelPath, c.controlPath, c.overrides, c.controlOverrides};
             const std::string k = key.dump();
             if (!structs.count(k)) {
                 Structure s;
                 s.modelPath = c.modelPath;
                 s.controlPath = c.controlPath;
                 s.overrides = c.overrides;
+                s.controlOverrides = c.controlOverrides;
                 s.azimuthDeg = r.azimuthDeg.value_or(0.0);
                 s.label = fs::path(c.modelPath).filename().string();
                 for (const auto& o : c.overrides) s.label += " " + o;
+                for (const auto& o : c.controlOverrides) s.label += " control:" + o;
                 structs[k] = s;
                 order.push_back(k);
             }
@@ -247,7 +250,8 @@ void controlTable(const std::vector<CaseRow>& rows, const std::string& sweepFile
         Structure& s = structs[k];
         try {
             const model::ModelSpec spec = model::loadModel(s.modelPath, s.overrides, "case overrides");
-            const control::ControlConfig control = control::loadControlConfig(s.controlPath);
+            const control::ControlConfig control =
+                control::loadControlConfig(s.controlPath, s.controlOverrides, "case control_overrides");
             auto sys = model::buildSystem(spec);
             linear::LoopAnalysisOptions lo;
             lo.points = 10;

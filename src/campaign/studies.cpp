@@ -483,6 +483,12 @@ std::string sensitivitySweepText(const sim::CaseSpec& c, const sim::SensitivityO
           << (v.param < 0 ? std::string("base")
                           : "p" + std::to_string(v.param + 1) + (v.factor < 1 ? "-down" : "-up"));
         if (!v.override.empty()) e << YAML::Key << "overrides" << YAML::Value << YAML::DoubleQuoted << v.override;
+        if (!v.controlOverride.empty()) {
+            // A case key (not appended like overrides): the case's own list plus the scaling.
+            e << YAML::Key << "control_overrides" << YAML::Value << YAML::BeginSeq;
+            for (const std::string& o1 : c.controlOverrides) e << YAML::DoubleQuoted << o1;
+            e << YAML::DoubleQuoted << v.controlOverride << YAML::EndSeq;
+        }
         e << YAML::Key << "solver" << YAML::Value << sim::solverName(o.solver);
         // The shortest text that reads back as the same double.
         if (o.durationS) e << YAML::Key << "duration_s" << YAML::Value << formatShortest(*o.durationS);

@@ -80,7 +80,7 @@ CommandRegistrar reg(46, [](CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "sensitivity",
         "Which parameter buys the most pointing: the case run as it is and with each --param scaled by 1 -+ --step "
-        "(through the model's overrides, PATH*=FACTOR), the elasticity d ln(PE) / d ln(p) of the dynamic PE, "
+        "(through the model's overrides, PATH*=FACTOR, or the case's control_overrides, KEYPATH*=FACTOR), the elasticity d ln(PE) / d ln(p) of the dynamic PE, "
         "control and residual (XEL, EL) by central difference, ranked. The 2N+1 runs are a campaign in OUT/campaign "
         "(worker processes in parallel; rerunning the same command resumes, skipping the done runs; --serial: in "
         "this process). Writes sensitivity.json, sensitivity.md and the tornado chart sensitivity.png to --out. "
@@ -88,7 +88,9 @@ CommandRegistrar reg(46, [](CLI::App& app) {
     cmd->add_option("CASE", args->casePath, "Case file (YAML)")->required();
     cmd->add_option("--param", args->params,
                     "Model parameter as an override path of a numeric attribute, e.g. 'bs:beam[leg_*]/section@iz' "
-                    "(repeatable; every element the path matches is scaled)")
+                    "(every element the path matches is scaled), or a number of the controller file as "
+                    "control:KEYPATH, e.g. 'control:axes.el.position.kp' ('*' matches every key: "
+                    "control:axes.*.velocity.kp); repeatable")
         ->required();
     cmd->add_option("--step", args->step, "Relative step, e.g. 10% (default) or 0.05");
     cmd->add_option("--solver", args->solver, "modal (default; tracking cases) or nonlinear");

@@ -10,6 +10,7 @@ const std::vector<CaseKey>& caseKeys() {
         {"model", CaseKeyKind::Value, {}},
         {"control", CaseKeyKind::Value, {}},
         {"overrides", CaseKeyKind::Value, {}},
+        {"control_overrides", CaseKeyKind::Value, {}},
         {"type", CaseKeyKind::Value, {}},
         {"pose", CaseKeyKind::Section, {"azimuth_deg", "elevation_deg"}},
         {"duration_s", CaseKeyKind::Value, {}},

@@ -117,6 +117,10 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
         if (!ov->isSequence()) ov->fail("expected a list of ELEMENT[NAME]/...@ATTRIBUTE=VALUE strings");
         for (std::size_t i = 0; i < ov->size(); ++i) c.overrides.push_back((*ov)[i].asString());
     }
+    if (auto ov = root.find("control_overrides")) {
+        if (!ov->isSequence()) ov->fail("expected a list of KEYPATH=VALUE or KEYPATH*=FACTOR strings of the controller file");
+        for (std::size_t i = 0; i < ov->size(); ++i) c.controlOverrides.push_back((*ov)[i].asString());
+    }
     const std::string type = root.getString("type", "tracking");
     if (type == "tracking") c.type = CaseType::Tracking;
     else if (type == "scan") c.type = CaseType::Scan;

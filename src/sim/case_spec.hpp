@@ -53,6 +53,7 @@ struct CaseSpec {
     CaseType type = CaseType::Tracking;
     std::string modelPath, controlPath;   // resolved relative to the case file
     std::vector<std::string> overrides;   // model --set overrides
+    std::vector<std::string> controlOverrides;  // control_overrides: KEYPATH=VALUE / KEYPATH*=FACTOR of the controller file
     double azimuth = 0, elevation = 0;    // rad
     double durationS = 10;                // 0 for scan cases: the scan's duration
     double settlingS = 0;

@@ -6,6 +6,7 @@
 
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "controllers/control_overrides.hpp"
 #include "src/model/parser.hpp"
 
 namespace fs = std::filesystem;
@@ -26,6 +27,17 @@ std::string modelKey(const CaseSpec& c) {
     std::string key = c.modelPath;
     for (const auto& o : c.overrides) key += '\n' + o;
     return key;
+}
+
+/// The controller file and its overrides: a campaign varies the gains of one file.
+std::string controlKey(const CaseSpec& c) {
+    std::string key = c.controlPath;
+    for (const auto& o : c.controlOverrides) key += '\n' + o;
+    return key;
+}
+
+control::ControlConfig loadCaseControl(const CaseSpec& c) {
+    return control::loadControlConfig(c.controlPath, c.controlOverrides, c.file + ": control_overrides");
 }
 
 model::ModelSpec loadCaseModel(const CaseSpec& c) { return model::loadModel(c.modelPath, c.overrides, c.file + ": overrides"); }
@@ -118,17 +130,18 @@ std::shared_ptr<const TelescopeSystem> ModelCache::telescope(const CaseSpec& c, 
     return sys;
 }
 
-std::shared_ptr<const control::ControlConfig> ModelCache::control(const std::string& path, const std::string& stamp) {
-    auto it = controls_.find(path);
+std::shared_ptr<const control::ControlConfig> ModelCache::control(const CaseSpec& c, const std::string& stamp) {
+    const std::string key = controlKey(c);
+    auto it = controls_.find(key);
     if (!stamp.empty() && it != controls_.end() && it->second.stamp == stamp) {
         ++hits_;
         return it->second.value;
     }
     ++misses_;
-    auto cfg = std::make_shared<const control::ControlConfig>(control::loadControlConfig(path));
+    auto cfg = std::make_shared<const control::ControlConfig>(loadCaseControl(c));
     if (!stamp.empty()) {
         if (controls_.size() >= kMaxModels) controls_.clear();
-        controls_[path] = {stamp, cfg};
+        controls_[key] = {stamp, cfg};
     }
     return cfg;
 }
@@ -230,7 +243,7 @@ PreparedCase prepareCase(const CaseSpec& c, const PrepareOptions& opt) {
     p.model = cache ? cache->model(c, p.provenance.modelSha256)
                     : std::make_shared<const model::ModelSpec>(loadCaseModel(c));
     control::ControlConfig control =
-        cache ? *cache->control(c.controlPath, p.provenance.controlSha256) : control::loadControlConfig(c.controlPath);
+        cache ? *cache->control(c, p.provenance.controlSha256) : loadCaseControl(c);
     p.telescope = cache ? cache->telescope(c, p.provenance.modelSha256) : std::make_shared<const TelescopeSystem>(p.model);
     compile(p, c, std::move(control), opt);
     return p;

@@ -26,12 +26,13 @@ namespace boresight::sim {
 /// cases a process runs one after another (a campaign worker): a case whose
 /// model file (same path and SHA-256 of the content, the hash the run's
 /// provenance records) and overrides, or controller file, were read before
-/// reuses the immutable copy instead of parsing and building again.
+/// (and control overrides) reuses the immutable copy instead of parsing and building again.
 class ModelCache {
 public:
     /// `sha256`: of the model file's content as it is now ("" = do not cache).
     std::shared_ptr<const model::ModelSpec> model(const CaseSpec& c, const std::string& sha256);
-    std::shared_ptr<const control::ControlConfig> control(const std::string& path, const std::string& sha256);
+    /// The controller file of `c` with its control_overrides (`sha256`: of the file's content).
+    std::shared_ptr<const control::ControlConfig> control(const CaseSpec& c, const std::string& sha256);
     /// The built system of the model of `c` (as model() identifies it).
     std::shared_ptr<const TelescopeSystem> telescope(const CaseSpec& c, const std::string& sha256);
     long hits() const { return hits_; }
@@ -46,7 +47,7 @@ private:
     };
     std::map<std::string, Entry<model::ModelSpec>> models_;         // key: path + overrides
     std::map<std::string, Entry<TelescopeSystem>> systems_;         // key: path + overrides
-    std::map<std::string, Entry<control::ControlConfig>> controls_;  // key: path
+    std::map<std::string, Entry<control::ControlConfig>> controls_;  // key: path + control overrides
     long hits_ = 0, misses_ = 0, systemsBuilt_ = 0;
     static constexpr std::size_t kMaxModels = 16;  // entries kept; more distinct models start the cache afresh
 };

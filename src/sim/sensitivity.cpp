@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/control_overrides.hpp"
 #include "src/common/error.hpp"
 #include "src/common/format.hpp"
 #include "src/common/units.hpp"
@@ -26,27 +27,48 @@ double SensitivityRow::rankKey() const {
     return std::max(std::isfinite(a) ? a : 0.0, std::isfinite(b) ? b : 0.0);
 }
 
+std::string controlParamPath(const std::string& param) {
+    const std::string prefix = kControlParamPrefix;
+    return param.compare(0, prefix.size(), prefix) == 0 ? param.substr(prefix.size()) : "";
+}
+
 std::vector<SensitivityVariant> sensitivityVariants(const SensitivityOptions& o) {
     if (!(o.step > 0 && o.step < 1)) throw InputError("", "--step", "must be in (0 %, 100 %), e.g. 10%");
     if (o.params.empty()) throw InputError("", "--param", "give at least one parameter (an override path)");
-    for (const std::string& p : o.params)
-        if (p.empty() || p.find('@') == std::string::npos || p.find('=') != std::string::npos)
+    const std::string prefix = kControlParamPrefix;
+    for (const std::string& p : o.params) {
+        const bool control = p.compare(0, prefix.size(), prefix) == 0;
+        if (control) {
+            const std::string path = p.substr(prefix.size());
+            if (path.find('=') != std::string::npos)
+                throw InputError("", "--param '" + p + "'",
+                                 "expected a controller key path without a value, e.g. control:axes.el.position.kp");
+            control::splitControlKeyPath(path, "--param '" + p + "'");   // empty parts
+        } else if (p.empty() || p.find('@') == std::string::npos || p.find('=') != std::string::npos) {
             throw InputError("", "--param '" + p + "'",
                              "expected an override path ELEMENT[NAME]/...@ATTRIBUTE without a value, e.g. "
-                             "bs:beam[leg_*]/section@iz");
+                             "bs:beam[leg_*]/section@iz, or control:KEYPATH for the controller file, e.g. "
+                             "control:axes.el.position.kp");
+        }
+    }
     std::vector<SensitivityVariant> v;
-    v.push_back({"the case as it is", "", -1, 1});
+    v.push_back({"the case as it is", "", "", -1, 1});
     const double factors[2] = {1 - o.step, 1 + o.step};
-    for (std::size_t i = 0; i < o.params.size(); ++i)
-        for (double f : factors)
-            v.push_back({o.params[i] + " x " + formatShortest(f), o.params[i] + "*=" + formatShortest(f),
+    for (std::size_t i = 0; i < o.params.size(); ++i) {
+        const std::string path = controlParamPath(o.params[i]);
+        for (double f : factors) {
+            const std::string scaled = (path.empty() ? o.params[i] : path) + "*=" + formatShortest(f);
+            v.push_back({o.params[i] + " x " + formatShortest(f), path.empty() ? scaled : "", path.empty() ? "" : scaled,
                          static_cast<int>(i), f});
+        }
+    }
     return v;
 }
 
 CaseSpec applyVariant(const CaseSpec& c, const SensitivityVariant& v) {
     CaseSpec s = c;
     if (!v.override.empty()) s.overrides.push_back(v.override);
+    if (!v.controlOverride.empty()) s.controlOverrides.push_back(v.controlOverride);
     return s;
 }
 

@@ -23,7 +23,10 @@ namespace boresight::sim {
 inline constexpr double kNegligibleDynamic = 1e-6;
 
 struct SensitivityOptions {
-    std::vector<std::string> params;   // override paths ELEMENT[NAME]/...@ATTRIBUTE (numeric attributes)
+    /// Model override paths ELEMENT[NAME]/...@ATTRIBUTE (numeric attributes),
+    /// or `control:KEYPATH` for a number of the controller file
+    /// (axes.el.position.kp, controllers/control_overrides.hpp).
+    std::vector<std::string> params;
     double step = 0.1;                 // relative: p (1 - step) and p (1 + step), 0 < step < 1
     Solver solver = Solver::Modal;
     std::optional<double> durationS;   // --duration
@@ -47,12 +50,19 @@ struct SensitivityResult {
     std::vector<SensitivityRow> rows;               // ranked: largest rankKey first
 };
 
-/// One of the 2N+1 runs of a sensitivity: the case as it is (override empty),
-/// or with one parameter scaled (override `PATH*=FACTOR`, appended to the
-/// case's overrides).
+/// The prefix of a controller parameter: `control:axes.el.position.kp`.
+inline constexpr const char* kControlParamPrefix = "control:";
+/// The controller key path of a `control:KEYPATH` parameter; "" for a model parameter.
+std::string controlParamPath(const std::string& param);
+
+/// One of the 2N+1 runs of a sensitivity: the case as it is (overrides
+/// empty), or with one parameter scaled: a model parameter by `PATH*=FACTOR`
+/// appended to the case's overrides, a controller parameter by
+/// `KEYPATH*=FACTOR` appended to its control_overrides.
 struct SensitivityVariant {
     std::string what;        // "the case as it is", "PATH x 0.9"
-    std::string override;    // "" or PATH*=FACTOR
+    std::string override;    // "" or PATH*=FACTOR (model)
+    std::string controlOverride;  // "" or KEYPATH*=FACTOR (controller file)
     int param = -1;          // index into SensitivityOptions::params (-1: the case as it is)
     double factor = 1;
 };
@@ -63,7 +73,7 @@ struct SensitivityVariant {
 /// prepared).
 std::vector<SensitivityVariant> sensitivityVariants(const SensitivityOptions& options);
 
-/// The case with a variant's override appended.
+/// The case with a variant's override (model or controller) appended.
 CaseSpec applyVariant(const CaseSpec& c, const SensitivityVariant& v);
 
 /// The elasticities from the dynamic values (rad, per statistics channel) of

@@ -88,3 +88,27 @@ TEST(ModelCache, ARunWithTheCacheEqualsOneWithout) {
     }
     EXPECT_GT(first.result.total.xel.dynamic, 0);
 }
+
+TEST(ModelCache, ReusesAControllerFileOnlyForTheSameControlOverrides) {
+    // A campaign varies a gain of one controller file by control_overrides:
+    // a cache keyed on the file alone would run every case with the first
+    // case's gains.
+    boresight::testing::TempDir dir;
+    const std::string model = boresight::testing::sourcePath("models/mini/mini.urdf");
+    const std::string ctl = boresight::testing::sourcePath("models/mini/control.yaml");
+    sim::ModelCache cache;
+    sim::PrepareOptions po;
+    po.cache = &cache;
+    po.mode = sim::PrepareMode::Check;
+    const sim::PreparedCase plain = sim::prepareCase(caseFor(dir, model), po);
+    const sim::PreparedCase scaled =
+        sim::prepareCase(caseFor(dir, model, "control_overrides: [\"axes.el.velocity.kp*=2\"]\n"), po);
+    const sim::PreparedCase again = sim::prepareCase(caseFor(dir, model), po);
+    const control::ControlConfig file = control::loadControlConfig(ctl);
+    EXPECT_EQ(plain.control->el.velocityKp, file.el.velocityKp);
+    EXPECT_EQ(scaled.control->el.velocityKp, 2 * file.el.velocityKp);
+    EXPECT_EQ(scaled.control->az.velocityKp, file.az.velocityKp);
+    EXPECT_EQ(again.control->el.velocityKp, file.el.velocityKp);
+    // The plain case read the file once: the third preparation reused it.
+    EXPECT_EQ(cache.misses(), 3);   // model, controller file, scaled controller file (the model is shared)
+}
