@@ -498,17 +498,12 @@ std::string sensitivitySweepText(const sim::CaseSpec& c, const sim::SensitivityO
     return std::string(e.c_str()) + "\n";
 }
 
-SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::SensitivityOptions& o,
-                                           const StudyOptions& s) {
-    const std::string text = sensitivitySweepText(c, o);
-    // Runs of an earlier sensitivity of the case (other parameters) stay in the database unused
+StudyValues runStudyValues(const std::string& sweepText, const std::string& caseDir, const StudyOptions& s,
+                           const std::function<std::string(std::size_t)>& what) {
+    // Runs of an earlier study of the case (other parameters) stay in the database unused
     // (--prune deletes them): the results are looked up by the ids of this sweep's cases.
-    const StudyCampaign sc = prepareStudy(text, s, fs::absolute(c.file).parent_path().string(), false);
-    const std::vector<sim::SensitivityVariant> variants = sim::sensitivityVariants(o);
-    if (sc.sweep.cases.size() != variants.size())
-        throw std::logic_error("sensitivity sweep: " + std::to_string(sc.sweep.cases.size()) + " cases for " +
-                               std::to_string(variants.size()) + " runs");
-    SensitivityStudyResult res;
+    const StudyCampaign sc = prepareStudy(sweepText, s, caseDir, false);
+    StudyValues res;
     res.exitCode = runStudyCampaign(sc, s);
     res.campaignDir = sc.cdir.string();
     if (res.exitCode == 130) return res;   // interrupted: rerun the same command to finish
@@ -521,11 +516,11 @@ SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::Se
                                                            "control_xel_dynamic", "control_el_dynamic",
                                                            "residual_xel_dynamic", "residual_el_dynamic"};
     std::vector<std::array<double, sim::kSpectrumChannels>> values;
-    for (std::size_t k = 0; k < variants.size(); ++k) {
+    for (std::size_t k = 0; k < sc.sweep.cases.size(); ++k) {
         const SweepCase& sc1 = sc.sweep.cases[k];
         auto it = byId.find(sc1.id);
         if (it == byId.end() || it->second.status != CaseStatus::Done)
-            throw RunError(c.name + " with " + variants[k].what + ": " +
+            throw RunError(what(k) + ": " +
                            (it == byId.end() ? std::string("not in the results database")
                                              : it->second.runStatus + ": " + it->second.error) +
                            " (campaign folder " + sc.cdir.string() + "; the same command retries it)");
@@ -536,7 +531,25 @@ SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::Se
         }
         values.push_back(v);
     }
-    res.result = sim::assembleSensitivity(c.name, o, values);
+    res.values = std::move(values);
+    res.cases = sc.sweep.cases;
+    return res;
+}
+
+SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::SensitivityOptions& o,
+                                           const StudyOptions& s) {
+    const std::string text = sensitivitySweepText(c, o);
+    const std::vector<sim::SensitivityVariant> variants = sim::sensitivityVariants(o);
+    const StudyValues v = runStudyValues(text, fs::absolute(c.file).parent_path().string(), s,
+                                         [&](std::size_t k) { return c.name + " with " + variants.at(k).what; });
+    SensitivityStudyResult res;
+    res.exitCode = v.exitCode;
+    res.campaignDir = v.campaignDir;
+    if (!v.values) return res;
+    if (v.values->size() != variants.size())
+        throw std::logic_error("sensitivity sweep: " + std::to_string(v.values->size()) + " cases for " +
+                               std::to_string(variants.size()) + " runs");
+    res.result = sim::assembleSensitivity(c.name, o, *v.values);
     return res;
 }
 

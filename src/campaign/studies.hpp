@@ -7,12 +7,15 @@
 // with runCampaign into OUT/campaign (resumable like any campaign) and writes
 // the campaign report plus the study's own tables and plots into OUT.
 // Outputs and definitions: docs/campaigns.md ("Wind and scan sweeps").
+#include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "src/campaign/database.hpp"
 #include "src/campaign/report.hpp"
+#include "src/campaign/sweep.hpp"
 #include "src/campaign/table.hpp"
 #include "src/sim/case_spec.hpp"
 #include "src/sim/sensitivity.hpp"
@@ -102,6 +105,22 @@ struct SensitivityStudyResult {
 /// campaign folder.
 SensitivityStudyResult runSensitivityStudy(const sim::CaseSpec& c, const sim::SensitivityOptions& o,
                                            const StudyOptions& s);
+
+/// A study whose results are the dynamic values of its cases (the
+/// sensitivities): the sweep text parsed (relative paths against
+/// `caseDir`), every case checked before any runs, run into OUT/campaign
+/// (resumable; runs of an earlier study of other cases stay unused unless
+/// --prune), then per case in expansion order its six dynamic values
+/// (rad, sim::spectrumChannelNames order). RunError naming `what(k)` for a
+/// case that is not done after its attempts; no values when interrupted.
+struct StudyValues {
+    int exitCode = 0;
+    std::string campaignDir;
+    std::optional<std::vector<std::array<double, sim::kSpectrumChannels>>> values;
+    std::vector<SweepCase> cases;   ///< the expanded cases, in the order of values
+};
+StudyValues runStudyValues(const std::string& sweepText, const std::string& caseDir, const StudyOptions& s,
+                           const std::function<std::string(std::size_t)>& what);
 
 /// "20,60,90" -> {20, 60, 90}; InputError naming `option` for anything else.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);

@@ -3,8 +3,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "src/campaign/studies.hpp"
+#include "src/campaign/wind_sensitivity.hpp"
+#include "src/common/format.hpp"
 #include "src/cli/common_options.hpp"
 #include "src/cli/output_checks.hpp"
 #include "src/cli/registry.hpp"
@@ -25,6 +28,9 @@ struct SensitivityArgs {
     DurationOption duration;
     int workers = 0;
     bool quiet = false, serial = false, prune = false;
+    bool windSweep = false;
+    std::string speeds, angles;
+    std::optional<double> budgetElevation;
 };
 
 double parseStep(const std::string& text) {
@@ -46,6 +52,37 @@ void run(const SensitivityArgs& a) {
         throw InputError("", "--solver", "must be nonlinear or modal, got '" + a.solver + "'");
     o.durationS = a.duration.get();
     checkOutputLocation(a.out, "--out", OutputKind::Folder);
+    if (!a.windSweep && (!a.speeds.empty() || !a.angles.empty() || a.budgetElevation))
+        throw InputError("", a.speeds.empty() ? (a.angles.empty() ? "--budget-elevation" : "--angles") : "--speeds",
+                         "applies to --wind-sweep only");
+    if (a.windSweep) {
+        if (a.serial) throw InputError("", "--serial", "--wind-sweep runs as a campaign (no --serial)");
+        campaign::WindSensitivityOptions w;
+        if (!a.speeds.empty()) w.speedsMs = campaign::parseNumberList(a.speeds, "--speeds");
+        if (!a.angles.empty()) w.anglesDeg = campaign::parseNumberList(a.angles, "--angles");
+        if (a.budgetElevation) w.elevationDeg = *a.budgetElevation;
+        campaign::StudyOptions so;
+        so.outDir = a.out;
+        so.workers = a.workers;
+        so.quiet = a.quiet;
+        so.prune = a.prune;
+        const campaign::WindSensitivityStudyResult sr = campaign::runWindSensitivityStudy(c, o, w, so);
+        if (!sr.result) {
+            std::cerr << "boresight: interrupted; rerun the same command to finish (done runs are kept in "
+                      << sr.campaignDir << ")\n";
+            exitCode() = sr.exitCode;
+            return;
+        }
+        fs::create_directories(a.out);
+        const std::string md = campaign::windSensitivityMarkdown(*sr.result);
+        writeFileAtomic(fs::path(a.out) / "sensitivity.json", campaign::windSensitivityJson(*sr.result).dump(2) + "\n");
+        writeFileAtomic(fs::path(a.out) / "sensitivity.md", md);
+        for (const campaign::WindSensitivitySpeed& sp : sr.result->speeds)
+            viz::writeTornadoPlot(sp.channels,
+                                  (fs::path(a.out) / ("sensitivity_" + formatShortest(sp.speedMs) + "ms")).string());
+        std::cout << md << std::flush;
+        return;
+    }
     sim::SensitivityResult r;
     if (a.serial) {
         if (a.workers > 0 || a.prune) throw InputError("", "--serial", "runs in this process: no --workers, --prune");
@@ -108,6 +145,15 @@ CommandRegistrar reg(46, [](CLI::App& app) {
     cmd->add_flag("--prune", args->prune,
                   "Delete the runs in OUT/campaign of an earlier sensitivity of this case with other parameters or "
                   "settings (default: kept, unused; the runs this one shares with it are reused either way)");
+    cmd->add_flag("--wind-sweep", args->windSweep,
+                  "Sensitivity of the tracking-stability budget value instead of the case: CASE (tracking, with "
+                  "wind) run at --budget-elevation over --speeds x --angles, as it is and with each parameter "
+                  "scaled; per speed the elasticity of the mean (and worst) dynamic PE XEL+EL over the angles of "
+                  "attack, as the budget table aggregates them");
+    cmd->add_option("--speeds", args->speeds, "--wind-sweep: wind speeds, m/s (default 3.5,9,15: the budget speeds)");
+    cmd->add_option("--angles", args->angles,
+                    "--wind-sweep: angles of attack, deg (default 0,45,90,135,180, as boresight wind sweep)");
+    cmd->add_option("--budget-elevation", args->budgetElevation, "--wind-sweep: elevation, deg (default 20)");
     cmd->add_flag("--quiet", args->quiet, "No progress lines");
     cmd->callback([args]() { run(*args); });
 });
