@@ -1,0 +1,60 @@
+// `boresight modes` says how exactly each superelement is realised: a
+// cantilever on a hub of 50x its mass is exact, on a hub of its own mass the
+// coupling is scaled (docs/model-format.md, "Exactness condition").
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "support/test_util.hpp"
+
+namespace boresight {
+namespace {
+
+/// A 10 m steel cantilever (10 elements, 6 modes) on a hub spinning about z
+/// with `factor` times the beam's mass (785 kg) and inertia about the root.
+std::string hubModel(double factor) {
+    const double m = 785.0, izz = m * 100.0 / 3;
+    std::ostringstream ss;
+    ss << "<robot name=\"hub\" xmlns:bs=\"https://boresight.dev/urdf\">\n<link name=\"world\"/>\n"
+       << "<link name=\"hub\"><inertial><mass value=\"" << factor * m << "\"/><inertia ixx=\"" << factor * izz
+       << "\" iyy=\"" << factor * izz << "\" izz=\"" << factor * izz << "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+       << "</inertial></link>\n<joint name=\"spin\" type=\"continuous\"><parent link=\"world\"/><child "
+          "link=\"hub\"/><axis xyz=\"0 0 1\"/></joint>\n<bs:superelement name=\"arm\" link=\"hub\">\n"
+          "  <interface node=\"n0\"/>\n  <modes count=\"6\"/>\n";
+    for (int k = 0; k <= 10; ++k) ss << "  <node name=\"n" << k << "\" xyz=\"" << k << " 0 0\"/>\n";
+    for (int k = 0; k < 10; ++k)
+        ss << "  <beam name=\"e" << k + 1 << "\" from=\"n" << k << "\" to=\"n" << k + 1 << "\">"
+           << "<section area=\"0.01\" iy=\"1e-4\" iz=\"2e-4\" j=\"1.5e-4\"/>"
+           << "<material young=\"2.1e11\" shear=\"8.1e10\" density=\"7850\"/></beam>\n";
+    ss << "</bs:superelement>\n</robot>\n";
+    return ss.str();
+}
+
+TEST(ModesCommand, SaysWhetherEachSuperelementIsRealisedExactly) {
+    testing::TempDir dir;
+    for (double factor : {50.0, 1.0}) {
+        const auto file = dir.write("hub.urdf", hubModel(factor));
+        const testing::CliResult r = testing::runCli({"modes", file.string(), "--no-gravity", "--json", "-"});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        ASSERT_EQ(j["superelements"].size(), 1u);
+        const nlohmann::json& se = j["superelements"][0];
+        EXPECT_EQ(se["name"], "arm");
+        EXPECT_EQ(se["link"], "hub");
+        EXPECT_EQ(se["internal_modes"], 6);
+        EXPECT_NEAR(se["mass_kg"].get<double>(), 785.0, 1e-6);
+        if (factor == 50.0) {
+            EXPECT_EQ(se["coupling_scale"].get<double>(), 1.0);
+            EXPECT_NE(r.err.find("Superelement arm on hub: 6 internal modes"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("realised exactly"), std::string::npos) << r.err;
+        } else {
+            EXPECT_LT(se["coupling_scale"].get<double>(), 1.0);
+            EXPECT_NE(r.err.find("NOT exact: coupling scale"), std::string::npos) << r.err;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace boresight
