@@ -13,11 +13,13 @@
 #   at EL 60 deg: bandwidth 1.571 Hz, phase margin 73.18 deg, gain margin 12.24 dB
 #   at EL 90 deg: bandwidth 1.552 Hz, phase margin 73.43 deg, gain margin 12.36 dB
 # boresight tune el: targets bandwidth 1.18 Hz, phase margin 62.6 deg, gain margin 25.4 dB (92 evaluations)
-#   at EL 20 deg: bandwidth 1.180 Hz, phase margin 63.58 deg, gain margin 20.39 dB
-#   at EL 60 deg: bandwidth 1.180 Hz, phase margin 63.58 deg, gain margin 20.44 dB
-#   at EL 90 deg: bandwidth 1.180 Hz, phase margin 63.58 deg, gain margin 20.46 dB
-# The elevation gain margin target (25 dB) is not reached with this structure
-# estimate: see models/atlast50/README.md, "Controller".
+#   at EL 20 deg: bandwidth 1.180 Hz, phase margin 62.47 deg, gain margin 25.97 dB
+#   at EL 60 deg: bandwidth 1.180 Hz, phase margin 62.47 deg, gain margin 25.31 dB
+#   at EL 90 deg: bandwidth 1.180 Hz, phase margin 62.47 deg, gain margin 25.15 dB
+#   all targets met within tolerance (10 %, 5 deg, 2 dB)
+# EL velocity ki 1.5 1/s (PI corner 0.24 Hz, 1/8 of the 2 Hz velocity-loop crossover); the tune
+# started from the previous EL gains (ki 5 1/s, which capped the gain margin at 20.4 dB):
+# see models/atlast50/README.md, "Controller".
 sample_rate_hz: 200
 axes:
   az:
@@ -37,11 +39,11 @@ axes:
       torque_limit_nm: model
   el:
     position:
-      kp: 3.0979078        # 1/s
-      ki: 4.0962822        # 1/s^2
+      kp: 4.123344        # 1/s
+      ki: 2.2069157        # 1/s^2
     velocity:
-      kp: 3.9285442e+09        # N m s/rad
-      ki: 5        # 1/s
+      kp: 3.7856691e+09        # N m s/rad
+      ki: 1.5        # 1/s
     feedforward:
       velocity: 0
       acceleration: 0

@@ -1,8 +1,8 @@
 // The reference controller (models/atlast50/control.yaml) against the
 // published targets of BRIEF.md at EL 20/60/90: phase margin +-5 deg, gain
-// margin +-2 dB, bandwidth +-10 %. The elevation gain margin is the one
-// target this structure estimate does not reach (documented in
-// models/atlast50/README.md): it is checked against the value achieved.
+// margin +-2 dB, bandwidth +-10 %: all 18 targets (the elevation gain margin
+// since the elevation velocity-loop integral corner was lowered, see
+// models/atlast50/README.md, "Controller").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,8 +26,6 @@ const Target kTargets[] = {{"az", 20, 74.3, 12.4, 1.6},  {"az", 60, 73.0, 12.5, 
                            {"el", 20, 61.9, 25.1, 1.18}, {"el", 60, 63.0, 25.7, 1.18}, {"el", 90, 63.0, 25.3, 1.18}};
 
 constexpr double kPmTol = 5.0, kGmTol = 2.0, kBwTol = 0.10;
-// Achieved elevation gain margin (target 25.1-25.7 dB): see the README.
-constexpr double kElevationGainMarginAchieved = 20.0;
 
 TEST(ReferenceController, MeetsThePublishedTargets) {
     model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
@@ -40,12 +38,7 @@ TEST(ReferenceController, MeetsThePublishedTargets) {
         ASSERT_TRUE(lti::isStable(a.closed.closedLoop)) << t.axis << " EL " << t.el;
         EXPECT_NEAR(a.margins.phaseMarginDeg, t.pm, kPmTol) << t.axis << " EL " << t.el;
         EXPECT_NEAR(a.bandwidthHz / t.bw, 1.0, kBwTol) << t.axis << " EL " << t.el;
-        if (std::string(t.axis) == "az") {
-            EXPECT_NEAR(a.margins.gainMarginDb, t.gm, kGmTol) << t.axis << " EL " << t.el;
-        } else {
-            EXPECT_GT(a.margins.gainMarginDb, kElevationGainMarginAchieved) << "EL " << t.el;
-            EXPECT_LT(a.margins.gainMarginDb, t.gm) << "EL " << t.el << ": reached? update README and this test";
-        }
+        EXPECT_NEAR(a.margins.gainMarginDb, t.gm, kGmTol) << t.axis << " EL " << t.el;
     }
 }
 
