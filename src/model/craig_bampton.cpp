@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -444,7 +445,8 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     struct Lean {
         double m = 0;
         SimTK::Vec3 p{0};
-        SimTK::Mat33 Jp{0};   // about p
+        SimTK::Mat33 Jp{0};     // about p
+        SimTK::Vec3 w{0}, v0{0};  // hinge at kappa = 1: angular velocity, velocity of the point at F's origin
     };
     std::vector<Lean> lean(nm);
     bool leanPossible = true;
@@ -452,26 +454,67 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     SimTK::Vec3 leanFirst(0);
     SimTK::Mat33 leanJ(0);    // about F
     {
-        const SimTK::Vec3 cc = c;
-        const SimTK::Mat33 Jc = J - m * ((~cc * cc) * SimTK::Mat33(1) - cc * ~cc);
-        const double jBar = std::max(1e-300, (Jc(0, 0) + Jc(1, 1) + Jc(2, 2)) / 3);
+        const SimTK::Mat33 Jc = J - m * ((~c * c) * SimTK::Mat33(1) - c * ~c);
+        const double T = std::max(1e-300, Jc(0, 0) + Jc(1, 1) + Jc(2, 2));
+        constexpr int kPlacements = 20;   // mass-centre positions tried between c and the central axis
         for (int j = 0; j < nm && leanPossible; ++j) {
             const SimTK::Vec3 a(L(0, j), L(1, j), L(2, j)), b(L(3, j), L(4, j), L(5, j));
             const double bn = b.norm();
-            const double an = a.norm();
-            if (!(bn > 0) || an * std::sqrt(m / jBar) > 1e6 * bn) {
-                leanPossible = false;   // (nearly) pure angular momentum: no point mass carries it
+            Lean& l = lean[j];
+            if (!(a.norm() > 0) && !(bn > 0)) {
+                leanPossible = false;   // not coupled (the equalising rotation prevents it)
                 break;
             }
-            const SimTK::Vec3 bh = b / bn;
-            Lean& l = lean[j];
-            l.p = SimTK::cross(b, a) / (bn * bn);       // central axis: a = p x b + (a.bh) bh
-            const double apar = ~a * bh;
-            const double x = std::abs(apar) * std::sqrt(m / jBar) / bn;   // balances m/M against jdisc/J
-            l.m = bn * bn * (1 + x);                    // |b|^2 / (1 - beta), beta = x / (1 + x)
-            if (x > 0) {
-                const double jd = apar * apar * (1 + x) / x;   // apar^2 / beta
-                l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * bh * ~bh);   // a disc about bh: jd, jd/2, jd/2
+            if (a.norm() * std::sqrt(m / T) > 1e6 * bn) {
+                // (Nearly) pure angular momentum: a disc spinning about the axis
+                // of a through c, holding the whole modal mass (j = |a|^2), with
+                // a token mass at c that does not move.
+                const double an = a.norm();
+                const double jd = an * an;
+                const SimTK::Vec3 ah = a / an;
+                l.p = c;
+                l.m = 1e-9 * m;
+                l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * ah * ~ah);
+                l.w = a / jd;
+                l.v0 = -SimTK::cross(l.w, l.p);
+                leanMass += l.m;
+                leanFirst += l.m * l.p;
+                leanJ += l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p);
+                continue;
+            }
+            // The body: mass m_j at p plus a disc about the angular momentum
+            // about p, a_p = a - p x b (principal moments j, j/2, j/2), sharing
+            // the unit modal mass: |b|^2 / m_j + |a_p|^2 / j = 1. Its cost, the
+            // mass and the inertia about c it takes, relative to the body's,
+            // m_j (1/m + 2 |p - c|^2 / T) + 2 j / T = A / (1 - beta) + B / beta,
+            // is least at beta = sqrt(B) / (sqrt(A) + sqrt(B)): cost
+            // (sqrt(A) + sqrt(B))^2. p is chosen on the segment from c to the
+            // central axis of the momentum (p* = b x a / |b|^2, where a_p is
+            // only the pitch part).
+            const SimTK::Vec3 pStar = SimTK::cross(b, a) / (bn * bn);
+            double best = std::numeric_limits<double>::infinity();
+            for (int k = 0; k <= kPlacements; ++k) {
+                const double t = double(k) / kPlacements;
+                const SimTK::Vec3 p = c + t * (pStar - c);
+                const SimTK::Vec3 ap = a - SimTK::cross(p, b);
+                const double d2 = (p - c).normSqr();
+                const double A = bn * bn * (1 / m + 2 * d2 / T), B = 2 * ap.normSqr() / T;
+                const double cost = std::pow(std::sqrt(A) + std::sqrt(B), 2);
+                if (!(cost < best)) continue;
+                best = cost;
+                const double beta = std::sqrt(B) / (std::sqrt(A) + std::sqrt(B));
+                l = Lean();
+                l.p = p;
+                l.m = bn * bn / (1 - beta);
+                const SimTK::Vec3 vc = b / l.m;
+                if (beta > 0) {
+                    const double apn = ap.norm();
+                    const double jd = apn * apn / beta;
+                    const SimTK::Vec3 ah = ap / apn;
+                    l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * ah * ~ah);
+                    l.w = ap / jd;   // J_p w = a_p for the disc about a_p
+                }
+                l.v0 = vc - SimTK::cross(l.w, l.p);
             }
             leanMass += l.m;
             leanFirst += l.m * l.p;
@@ -531,19 +574,11 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
             const Lean& l = lean[j];
             const SimTK::Mat33 J_F = kappa * (l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p));
             mp_F = SimTK::MassProperties(kappa * l.m, l.p, SimTK::Inertia(SimTK::SymMat33(J_F)));
-            // H = I^-1 (sqrt(kappa) L_j) for the body's spatial inertia I about F
-            // (the point mass alone is singular: its angular part is then 0).
-            const SimTK::Vec3 a(L(0, j), L(1, j), L(2, j)), bv(L(3, j), L(4, j), L(5, j));
-            const SimTK::Vec3 bh = bv / bv.norm();
-            const double apar = ~a * bh;
-            const double jd = l.Jp.trace() > 0 ? (~bh * (l.Jp * bh)) : 0;
-            const SimTK::Vec3 w = jd > 0 ? SimTK::Vec3(apar / jd * bh) : SimTK::Vec3(0);
-            const SimTK::Vec3 vc = bv / l.m;
-            const SimTK::Vec3 v0 = vc - SimTK::cross(w, l.p);   // velocity of the point at F's origin
+            // H = I^-1 (sqrt(kappa) L_j) for the body's spatial inertia I = kappa I_j.
             const double sc = std::sqrt(kappa) / kappa;
             for (int k = 0; k < 3; ++k) {
-                H(k) = sc * w[k];
-                H(3 + k) = sc * v0[k];
+                H(k) = sc * l.w[k];
+                H(3 + k) = sc * l.v0[k];
             }
         } else {
             const double mj = kappa * cj * m;
