@@ -99,8 +99,13 @@ std::string baseHeader(const StudyOptions& s) {
     return t;
 }
 
-const std::string kQuantities[3] = {"total", "control", "residual"};
-const std::string kFigure[3] = {"pe", "control", "residual"};
+// The last two after the pointing model (docs/pointing.md); NaN for cases
+// recorded before it.
+constexpr int kQuantityCount = 5;
+constexpr int kRequiredQuantities = 3;
+const std::string kQuantities[kQuantityCount] = {"total", "control", "residual", "total after pointing model",
+                                                 "residual after pointing model"};
+const std::string kFigure[kQuantityCount] = {"pe", "control", "residual", "pe_corrected", "residual_corrected"};
 const std::string kAxes[2] = {"xel", "el"};
 const std::string kAxisName[2] = {"XEL", "EL"};
 
@@ -108,7 +113,7 @@ const std::string kAxisName[2] = {"XEL", "EL"};
 struct ScanCell {
     double el = 0;
     int ff = -1;  // -1 unknown, 0 off, 1 on
-    double v[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    double v[kQuantityCount][2] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};
     int n = 0;
 };
 
@@ -121,15 +126,15 @@ std::vector<ScanCell> scanCells(const std::vector<CaseRow>& rows) {
         c.el = *r.elevationDeg;
         c.ff = ff;
         bool ok = true;
-        double v[3][2];
-        for (int q = 0; q < 3; ++q)
+        double v[kQuantityCount][2];
+        for (int q = 0; q < kQuantityCount; ++q)
             for (int a = 0; a < 2; ++a) {
                 const auto f = r.figure(kFigure[q] + "_" + kAxes[a] + "_dynamic");
-                if (!f) ok = false;
+                if (!f && q < kRequiredQuantities) ok = false;
                 v[q][a] = f.value_or(NAN);
             }
         if (!ok) continue;
-        for (int q = 0; q < 3; ++q)
+        for (int q = 0; q < kQuantityCount; ++q)
             for (int a = 0; a < 2; ++a) c.v[q][a] = (c.v[q][a] * c.n + v[q][a]) / (c.n + 1);
         ++c.n;
     }
@@ -367,10 +372,12 @@ Table scanLayoutTable(const std::vector<CaseRow>& rows) {
     t.caption = "Dynamic PE (RMS about the mean over the statistics window) of the Lissajous-daisy scan, arcsec: the "
                 "total line-of-sight error, the position-control contribution (encoder minus command) and the residual "
                 "(total minus control, formed in the time domain before the RMS), for each centre elevation, "
-                "without and with velocity and acceleration feedforward.";
+                "without and with velocity and acceleration feedforward; then the total and the residual after the "
+                "pointing model (the gravity sag at each sample's commanded elevation removed, docs/pointing.md; "
+                "n/a for cases run before it).";
     for (const char* h : {"quantity", "axis", "feedforward"}) t.header.push_back(h);
     for (double el : els) t.header.push_back("EL " + num(el) + " deg [arcsec]");
-    for (int q = 0; q < 3; ++q)
+    for (int q = 0; q < kQuantityCount; ++q)
         for (int a = 0; a < 2; ++a)
             for (int ff : ffs) {
                 std::vector<Cell> row = {textCell(kQuantities[q]), textCell(kAxisName[a]), textCell(ffText(ff))};

@@ -56,11 +56,15 @@ CaseRow scanRow(double el, bool ff, double base) {
     r.caseType = "scan";
     r.elevationDeg = el;
     r.scanFeedforward = ff;
-    // figureColumns(): {pe,control,residual}_{xel,el}_{static,dynamic,peak}
+    // figureColumns(): {pe,control,residual,pe_corrected,residual_corrected}_{xel,el}_{static,dynamic,peak}
     for (const auto& c : figureColumns()) {
         double v = 0;
         if (c.find("_dynamic") != std::string::npos) {
-            const int q = c.rfind("pe_", 0) == 0 ? 0 : c.rfind("control_", 0) == 0 ? 1 : 2;
+            const int q = c.rfind("pe_corrected_", 0) == 0        ? 3
+                          : c.rfind("residual_corrected_", 0) == 0 ? 4
+                          : c.rfind("pe_", 0) == 0                 ? 0
+                          : c.rfind("control_", 0) == 0            ? 1
+                                                                   : 2;
             const int a = c.find("_xel_") != std::string::npos ? 0 : 1;
             v = base + 10 * q + a;
         }
@@ -197,9 +201,13 @@ TEST(StudySweeps, ScanLayoutPutsEachFigureInItsRowAndColumn) {
     const Table t = scanLayoutTable(rows);
     ASSERT_EQ(t.header, (std::vector<std::string>{"quantity", "axis", "feedforward", "EL 20 deg [arcsec]",
                                                   "EL 45 deg [arcsec]"}));
-    ASSERT_EQ(t.rows.size(), 3u * 2u * 2u);
+    ASSERT_EQ(t.rows.size(), 5u * 2u * 2u);
     for (const auto& r : t.rows) {
-        const int q = r[0].text == "total" ? 0 : r[0].text == "control" ? 1 : 2;
+        const int q = r[0].text == "total"                           ? 0
+                      : r[0].text == "control"                       ? 1
+                      : r[0].text == "residual"                      ? 2
+                      : r[0].text == "total after pointing model"    ? 3
+                                                                     : 4;
         const int a = r[1].text == "XEL" ? 0 : 1;
         const bool ff = r[2].text == "on";
         ASSERT_TRUE(r[3].value && r[4].value);
@@ -222,7 +230,7 @@ TEST(StudySweeps, ScanSweepWritesTheDecompositionTheTimePlotsAndAgreesWithTheRun
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     ASSERT_TRUE(fs::exists(out / "report.md"));
     const auto csv = readCsv(out / "tables" / "scan_layout.csv");
-    ASSERT_EQ(csv.size(), 1u + 12u);
+    ASSERT_EQ(csv.size(), 1u + 20u);   // 5 quantities x 2 axes x 2 feedforward settings
     EXPECT_EQ(csv[0], (std::vector<std::string>{"quantity", "axis", "feedforward", "EL 20 deg [arcsec]",
                                                 "EL 30 deg [arcsec]"}));
     // Each cell equals the summary.json of its run.
@@ -235,7 +243,9 @@ TEST(StudySweeps, ScanSweepWritesTheDecompositionTheTimePlotsAndAgreesWithTheRun
     }
     ASSERT_EQ(summaries.size(), 4u);
     const std::map<std::string, std::string> group = {{"total", "pe_arcsec"}, {"control", "control_arcsec"},
-                                                      {"residual", "residual_arcsec"}};
+                                                      {"residual", "residual_arcsec"},
+                                                      {"total after pointing model", "pe_corrected_arcsec"},
+                                                      {"residual after pointing model", "residual_corrected_arcsec"}};
     for (std::size_t i = 1; i < csv.size(); ++i) {
         const auto& row = csv[i];
         ASSERT_EQ(row.size(), 5u);
