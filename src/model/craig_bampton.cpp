@@ -435,9 +435,11 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     // H_j' I_j H_j = 1, and leaves M_rr - sum I_j on the reference.
     //  - proportional: I_j = c_j M_rr (scaled copies of the whole body);
     //    sum = s M_rr.
-    //  - lean: I_j a point mass on the central axis of the momentum L_j
-    //    plus a disc about that axis for its pitch part, the two sharing the
-    //    modal mass; sum ~ the translational effective masses only.
+    //  - lean: I_j a point mass between the mass centre and the central
+    //    axis of the momentum L_j plus a disc for the angular momentum about
+    //    it, the two sharing the modal mass, placed and split to take the
+    //    least; a translation-like coordinate costs about its translational
+    //    effective mass.
     // The proportional one is used when it is exact (kappa = 1); otherwise
     // the one that stays exact, or is least scaled, on this reference.
     const SimTK::Vec3 ownFirst = own.getMass() * own.getMassCenter();
