@@ -8,28 +8,17 @@
 
 #include "controllers/control_overrides.hpp"
 #include "src/common/error.hpp"
+#include "support/control_checks.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::control {
 namespace {
 
-const char* kFile = R"(sample_rate_hz: 200
-axes:
-  az:
-    position: {kp: 3.0, ki: 1.0}
-    velocity: {kp: 9.0e9, ki: 5.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-  el:
-    position: {kp: 2.5}
-    velocity: {kp: 4.0e9, ki: 5.0}
-    filters:
-      - {type: notch, frequency_hz: 4.5, width_hz: 2, depth_db: 20}
-    feedforward: {velocity: 1, acceleration: 1, inertia_kgm2: auto}
-    drive: {lag_s: 0.003, delay_s: 0.001, torque_limit_nm: 1.0e7}
-)";
+using boresight::testing::kValidControlFile;
 
 ControlConfig load(const boresight::testing::TempDir& dir, const std::vector<std::string>& overrides) {
-    return loadControlConfig(dir.write("ctl.yaml", kFile).string(), overrides, "case.yaml: control_overrides");
+    return loadControlConfig(dir.write("ctl.yaml", kValidControlFile).string(), overrides,
+                             "case.yaml: control_overrides");
 }
 
 /// The InputError message of loading with `overrides` ("" if none).

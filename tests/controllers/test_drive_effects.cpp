@@ -11,10 +11,15 @@
 #include "controllers/drive_effects.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "support/control_checks.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::control {
 namespace {
+
+using boresight::testing::replaceFirst;
+using boresight::testing::parseControl;
+using boresight::testing::expectControlError;
 
 constexpr double kBreakawayTolRel = 0.01;    // regularised peak vs F_s with w_e = w_s / 100
 constexpr double kOnsetTolRel = 0.05;        // slip onset time of the ramp vs F_s / rate
@@ -153,15 +158,8 @@ axes:
     drive: {lag_s: 0.003, delay_s: 0.001}
 )";
 
-ControlConfig parse(const std::string& text) { return parseControlConfig(YamlNode::loadString(text, "ctl.yaml")); }
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-    s.replace(s.find(from), from.size(), to);
-    return s;
-}
-
 TEST(DriveEffects, ControllerFileKeysParseAndRoundTrip) {
-    const ControlConfig c = parse(kCtl);
+    const ControlConfig c = parseControl(kCtl);
     EXPECT_EQ(c.az.friction.coulombNm, 2.0e5);
     EXPECT_EQ(c.az.friction.breakawayNm, 3.0e5);
     EXPECT_NEAR(c.az.friction.stribeckVelocity, units::degToRad(0.05), 1e-18);
@@ -176,7 +174,7 @@ TEST(DriveEffects, ControllerFileKeysParseAndRoundTrip) {
     EXPECT_EQ(c.el.torqueNoiseNm, 0);
     EXPECT_EQ(c.el.encoder.bits, 0);
     EXPECT_EQ(c.el.encoder.noise, 0);
-    const ControlConfig r = parse(toYaml(c));
+    const ControlConfig r = parseControl(toYaml(c));
     EXPECT_EQ(r.az.friction.breakawayNm, 3.0e5);
     EXPECT_NEAR(r.az.friction.stribeckVelocity, c.az.friction.stribeckVelocity, 1e-12);
     ASSERT_EQ(r.az.ripple.size(), 2u);
@@ -185,37 +183,27 @@ TEST(DriveEffects, ControllerFileKeysParseAndRoundTrip) {
     EXPECT_NEAR(r.az.encoder.noise, c.az.encoder.noise, 1e-15);
 }
 
-void expectError(const std::string& text, const std::string& key, const std::string& reason) {
-    try {
-        parse(text);
-        FAIL() << "expected an error about " << key;
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_NE(msg.find("ctl.yaml"), std::string::npos) << msg;
-        EXPECT_NE(msg.find(key), std::string::npos) << msg;
-        EXPECT_NE(msg.find(reason), std::string::npos) << msg;
-    }
-}
-
 TEST(DriveEffects, BadValuesNameFileAndKey) {
-    expectError(replace(kCtl, "coulomb_nm: 2.0e5", "coulomb_nm: -2.0e5"), "axes.az.drive.friction.coulomb_nm", "must be");
-    expectError(replace(kCtl, "viscous_nm_s_per_rad: 1.0e7", "viscous_nm_s_per_rad: -1"),
-                "axes.az.drive.friction.viscous_nm_s_per_rad", "must be");
-    expectError(replace(kCtl, "breakaway_nm: 3.0e5", "breakaway_nm: 1.0e5"), "axes.az.drive.friction.breakaway_nm",
-                ">= coulomb_nm");
-    expectError(replace(kCtl, "bits: 26", "bits: 0"), "axes.az.encoder.bits", "bits per turn");
-    expectError(replace(kCtl, "bits: 26", "bits: 25.5"), "axes.az.encoder.bits", "integer");
-    expectError(replace(kCtl, "torque_noise_nm: 100", "torque_noise_nm: -1"), "axes.az.drive.torque_noise_nm", "must be");
-    expectError(replace(kCtl, "per_revolution: 96", "per_revolution: 96, frequency_hz: 3"), "axes.az.drive.ripple[0]",
-                "exactly one");
+    expectControlError(replaceFirst(kCtl, "coulomb_nm: 2.0e5", "coulomb_nm: -2.0e5"),
+                       "axes.az.drive.friction.coulomb_nm", "must be");
+    expectControlError(replaceFirst(kCtl, "viscous_nm_s_per_rad: 1.0e7", "viscous_nm_s_per_rad: -1"),
+                       "axes.az.drive.friction.viscous_nm_s_per_rad", "must be");
+    expectControlError(replaceFirst(kCtl, "breakaway_nm: 3.0e5", "breakaway_nm: 1.0e5"),
+                       "axes.az.drive.friction.breakaway_nm", ">= coulomb_nm");
+    expectControlError(replaceFirst(kCtl, "bits: 26", "bits: 0"), "axes.az.encoder.bits", "bits per turn");
+    expectControlError(replaceFirst(kCtl, "bits: 26", "bits: 25.5"), "axes.az.encoder.bits", "integer");
+    expectControlError(replaceFirst(kCtl, "torque_noise_nm: 100", "torque_noise_nm: -1"),
+                       "axes.az.drive.torque_noise_nm", "must be");
+    expectControlError(replaceFirst(kCtl, "per_revolution: 96", "per_revolution: 96, frequency_hz: 3"),
+                       "axes.az.drive.ripple[0]", "exactly one");
 }
 
 TEST(DriveEffects, CliReportsNegativeFrictionAndZeroBitsWithExitCode2) {
     testing::TempDir dir;
     const std::string model = testing::sourcePath("models/atlast50/atlast50.urdf");
     const std::pair<std::string, std::string> cases[] = {
-        {replace(kCtl, "coulomb_nm: 2.0e5", "coulomb_nm: -2.0e5"), "axes.az.drive.friction.coulomb_nm"},
-        {replace(kCtl, "bits: 26", "bits: 0"), "axes.az.encoder.bits"}};
+        {replaceFirst(kCtl, "coulomb_nm: 2.0e5", "coulomb_nm: -2.0e5"), "axes.az.drive.friction.coulomb_nm"},
+        {replaceFirst(kCtl, "bits: 26", "bits: 0"), "axes.az.encoder.bits"}};
     for (const auto& [text, key] : cases) {
         const std::string bad = dir.write("ctl.yaml", text).string();
         testing::CliResult r = testing::runCli({"margins", model, "--control", bad});

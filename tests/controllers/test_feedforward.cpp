@@ -9,6 +9,7 @@
 #include <random>
 
 #include "controllers/axis_controller.hpp"
+#include "support/control_checks.hpp"
 
 namespace boresight::control {
 namespace {
@@ -120,21 +121,7 @@ AxisConfig configWithPrefilter() {
 TEST(Feedforward, PrefilterIsInTheLinearModel) {
     AxisController ctl(configWithPrefilter(), kT, 0.0, 1.0e5);
     EXPECT_EQ(ctl.numStates(), 2 + 2 + 6 * 2);
-    lti::StateSpace lin = ctl.linearModel();
-    ASSERT_EQ(lin.states(), ctl.numStates());
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(lin.states());
-    std::mt19937_64 g(11);
-    std::normal_distribution<double> N(0, 1);
-    for (int k = 0; k < 400; ++k) {
-        AxisInputs in{1e-4 * N(g), 1e-3 * N(g), 1e-2 * N(g), 1e-4 * N(g), 1e-3 * N(g)};
-        Eigen::VectorXd u(5);
-        u << in.command, in.commandRate, in.commandAcc, in.encoder, in.motorRate;
-        const double yLin = (lin.C * x + lin.D * u)(0);
-        const double y = ctl.step(in);
-        x = lin.A * x + lin.B * u;
-        EXPECT_NEAR(y, yLin, kStateSpaceTolRel * std::max(1.0, std::abs(y))) << "sample " << k;
-        EXPECT_NEAR((ctl.state() - x).norm(), 0, kStateSpaceTolRel * std::max(1.0, x.norm()));
-    }
+    testing::expectStepsMatchLinearModel(ctl, 11, 400, kStateSpaceTolRel);
 }
 
 TEST(Feedforward, PreloadedPrefilterStartsWithoutTransient) {

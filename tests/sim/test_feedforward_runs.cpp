@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "src/common/units.hpp"
 #include "src/linear/servo_model.hpp"
 #include "src/model/parser.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/sim/simulation.hpp"
+#include "support/reference_model.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::sim {
@@ -85,44 +85,28 @@ TEST(FeedforwardRuns, AzimuthInertiaFollowsTheElevation) {
     EXPECT_GT(std::abs(direct / linear::axisInertia(*sys, s20, az) - 1.0), 1e-3);
 }
 
-// The rigid mini scan of test_scan_runs.cpp with feedforward on, and its
+// The small daisy of test_scan_runs.cpp on the mini model, feedforward on, and its
 // control contributions measured with the code before the feedforward
 // options existed (commit c018de3, `boresight run`, summary.json).
 constexpr double kTodayXelArcsec = 0.01743658781288342;
 constexpr double kTodayElArcsec = 0.06766364754045191;
-const char* kMiniScan = R"(name: mini-scan
+const std::string kMiniScan = std::string(R"(name: mini-scan
 model: MODEL
 type: scan
 settling_s: 2
 duration_s: 12
 pose: {azimuth_deg: 10, elevation_deg: 40}
 output: {frames_hz: 0}
-scan:
-  pattern: lissajous_daisy
-  amplitude_xel_deg: 0.5
-  amplitude_el_deg: 1.0
-  frequency_xel: 2
-  frequency_el: 1
-  precession_deg: 15
-  repetitions: 2
-  ramp_s: auto
-  limits: {speed_deg_s: 0.5, acceleration_deg_s2: 0.3}
-  feedforward: true
-)";
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+)") + testing::kSmallDaisyScan + "  feedforward: true\n";
 
 TEST(FeedforwardRuns, ZeroErrorAndLatencyKeepTodaysScanNumbers) {
     testing::TempDir dir;
-    std::string ctl = slurp(testing::sourcePath("models/mini/control.yaml"));
+    std::string ctl = testing::readText(testing::sourcePath("models/mini/control.yaml"));
     // The new keys written out at their defaults.
     for (std::size_t at = 0; (at = ctl.find("inertia_kgm2: auto", at)) != std::string::npos; at += 10)
         ctl.insert(at + 18, "\n      inertia_error: 0\n      latency_s: 0\n      velocity_only: false");
     dir.write("control.yaml", ctl);
-    dir.write("mini.urdf", slurp(testing::sourcePath("models/mini/mini.urdf")));
+    dir.write("mini.urdf", testing::readText(testing::sourcePath("models/mini/mini.urdf")));
     std::string text = kMiniScan;
     text.replace(text.find("MODEL"), 5, "mini.urdf");
     CaseRun r = runCase(loadCase(dir.write("scan.yaml", text).string()));

@@ -15,6 +15,7 @@
 #include "src/linear/servo_model.hpp"
 #include "src/model/parser.hpp"
 #include "src/sim/simulation.hpp"
+#include "support/reference_model.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::sim {
@@ -24,26 +25,16 @@ constexpr double kViscousTolRel = 0.01;  // angle travelled vs the analytic deca
 constexpr double kCreepTolRel = 0.05;    // creep rate below breakaway vs w_e atanh(tau/F_s)
 constexpr double kSlipAccTolRel = 0.02;  // sliding acceleration vs (tau - F_c)/J
 
-struct Reference {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
-};
-
-const Reference& reference() {
-    static Reference r;
-    return r;
-}
-
 /// The azimuth controller off: no torque from the drive.
 control::ControlConfig freeAzimuth(const control::FrictionConfig& f) {
-    control::ControlConfig c = reference().control;
+    control::ControlConfig c = testing::referenceModel().control;
     c.az.positionKp = c.az.positionKi = c.az.velocityKp = c.az.velocityKi = 0;
     c.az.friction = f;
     return c;
 }
 
 double azimuthInertia() {
-    const Reference& ref = reference();
+    const testing::ReferenceModel& ref = testing::referenceModel();
     auto sys = model::buildSystem(ref.spec);
     linear::ServoPlant p = linear::buildServoPlant(*sys, ref.control, {0.0, units::degToRad(45)});
     return linear::axisInertia(*sys, p.equilibrium.state, sys->requireDrive("az"));
@@ -78,7 +69,7 @@ Trace runTorqueStep(const control::ControlConfig& control, double torque, double
     e.amplitude = torque;
     e.timeS = kStepTime;
     c.excitations.push_back(e);  // about the link's z, the azimuth axis
-    RunResult r = simulate(c, reference().spec, control);
+    RunResult r = simulate(c, testing::referenceModel().spec, control);
     EXPECT_TRUE(r.ok()) << r.error;
     return {r.recording.channel("t"), r.recording.channel("az_enc")};
 }
@@ -96,7 +87,7 @@ TEST(FrictionRuns, ViscousFrictionGivesTheAnalyticDecay) {
     }
     // The linear analysis has the viscous term: the velocity loop's plant
     // (here with the azimuth loops at the reference gains) is changed by it.
-    const Reference& ref = reference();
+    const testing::ReferenceModel& ref = testing::referenceModel();
     auto sys = model::buildSystem(ref.spec);
     control::ControlConfig withB = ref.control;
     withB.az.friction = f;

@@ -11,6 +11,7 @@
 #include "src/common/error.hpp"
 #include "src/sim/scan_case.hpp"
 #include "src/model/parser.hpp"
+#include "support/reference_model.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::sim {
@@ -38,24 +39,12 @@ std::string rigidMini(const testing::TempDir& dir) {
     return dir.write("rigid.urdf", xml).string();
 }
 
-const char* kSmallDaisy = R"(scan:
-  pattern: lissajous_daisy
-  amplitude_xel_deg: 0.5
-  amplitude_el_deg: 1.0
-  frequency_xel: 2
-  frequency_el: 1
-  precession_deg: 15
-  repetitions: 2
-  ramp_s: auto
-  limits: {speed_deg_s: 0.5, acceleration_deg_s2: 0.3}
-)";
-
 TEST(ScanRuns, RigidStructureHasNoResidual) {
     testing::TempDir dir;
     const std::string model = rigidMini(dir);
     const std::string c = dir.write("scan.yaml", "name: rigid-scan\nmodel: rigid.urdf\ntype: scan\nsettling_s: 2\n"
                                                  "pose: {azimuth_deg: 10, elevation_deg: 40}\noutput: {frames_hz: 0}\n" +
-                                                     std::string(kSmallDaisy) + "  feedforward: true\n")
+                                                     std::string(testing::kSmallDaisyScan) + "  feedforward: true\n")
                               .string();
     CaseRun r = runCase(loadCase(c));
     ASSERT_TRUE(r.result.ok()) << r.result.error;

@@ -11,6 +11,7 @@
 #include "src/linear/loop_analysis.hpp"
 #include "src/model/parser.hpp"
 #include "src/sim/simulation.hpp"
+#include "support/reference_model.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight::sim {
@@ -18,16 +19,6 @@ namespace {
 
 constexpr double kGainTol = 0.02;     // 2 %
 constexpr double kPhaseTolDeg = 2.0;  // 2 deg
-
-struct Reference {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
-};
-
-const Reference& reference() {
-    static Reference r;
-    return r;
-}
 
 CaseSpec baseCase(double elevationDeg, double duration) {
     CaseSpec c;
@@ -61,7 +52,7 @@ std::complex<double> fitSine(const std::vector<double>& t, const std::vector<dou
 }
 
 TEST(ServoTimeDomain, SinusoidalCommandsMatchTheLinearClosedLoop) {
-    const Reference& ref = reference();
+    const testing::ReferenceModel& ref = testing::referenceModel();
     auto sys = model::buildSystem(ref.spec);
     const double elDeg = 60;
     linear::ServoPlant plant = linear::buildServoPlant(*sys, ref.control, {0.0, units::degToRad(elDeg)});
@@ -123,7 +114,7 @@ TEST(ServoTimeDomain, SinusoidalCommandsMatchTheLinearClosedLoop) {
 }
 
 TEST(ServoTimeDomain, TorqueStepOnTheElevationStructureSettlesLikeTheLinearModel) {
-    const Reference& ref = reference();
+    const testing::ReferenceModel& ref = testing::referenceModel();
     auto sys = model::buildSystem(ref.spec);
     const double elDeg = 45, torque = 2.0e5, tStep = 0.5;  // N m about the elevation axis, at a sample
     // Elevation axis in the el_structure frame is -y (the joint axis).
