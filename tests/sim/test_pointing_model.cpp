@@ -74,22 +74,6 @@ TEST(PointingModel, FollowsTheEquilibriaAndNotTheAzimuth) {
     EXPECT_NEAR(pe.xel, pm.nodePe[k].xel, kEquilibriumPe);
 }
 
-// The mini telescope with its M2 unit welded to the BUS (no legs): the BUS
-// mount compliance sags under gravity (4.6" cos EL), and without the stiff
-// legs the integrator takes long steps (a 400 s sweep in seconds).
-std::string sagMini(const testing::TempDir& dir) {
-    std::string xml = testing::readText(testing::sourcePath("models/mini/mini.urdf"));
-    auto cut = [&](const std::string& from, const std::string& to) {
-        const auto a = xml.find(from), b = xml.find(to, a);
-        xml.erase(a, b + to.size() - a);
-    };
-    cut("<bs:beam name=\"leg_upper\"", "</bs:beam>");
-    cut("<bs:beam name=\"leg_lower\"", "</bs:beam>");
-    xml.insert(xml.find("<bs:drive"), "<joint name=\"m2_weld\" type=\"fixed\"><parent link=\"bus\"/><child "
-                                      "link=\"m2_unit\"/><origin xyz=\"2.0 0 0\"/></joint>\n");
-    dir.write("control.yaml", testing::readText(testing::sourcePath("models/mini/control.yaml")));
-    return dir.write("sag.urdf", xml).string();
-}
 
 RunResult runTracking(const testing::TempDir& dir, const std::string& name, const std::string& excitation) {
     const auto c = dir.write(name + ".yaml", "name: " + name + "\nmodel: sag.urdf\ntype: tracking\nduration_s: 4\n"
@@ -102,7 +86,7 @@ RunResult runTracking(const testing::TempDir& dir, const std::string& name, cons
 
 TEST(PointingModel, AtAFixedPoseOnlyTheStaticValueChanges) {
     testing::TempDir dir;
-    sagMini(dir);
+    testing::writeMiniWithoutLegs(dir, "sag.urdf", false);   // sags 4.6" cos EL on the BUS mount
     // Holding the pose: the static PE is the sag, and the pointing model
     // removes it to its fit residual.
     const RunResult hold = runTracking(dir, "hold", "");
@@ -130,7 +114,7 @@ TEST(PointingModel, AtAFixedPoseOnlyTheStaticValueChanges) {
 
 TEST(PointingModel, RemovesTheSagOfASlowElevationSweep) {
     testing::TempDir dir;
-    sagMini(dir);
+    testing::writeMiniWithoutLegs(dir, "sag.urdf", false);   // sags 4.6" cos EL on the BUS mount
     // 20 -> 60 deg at 0.1 deg/s, azimuth held.
     std::ostringstream csv;
     csv << "time_s,az_deg,el_deg\n";

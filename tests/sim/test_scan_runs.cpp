@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "src/common/units.hpp"
 #include "src/sim/run_case.hpp"
@@ -17,31 +16,12 @@
 namespace boresight::sim {
 namespace {
 
-// The mini telescope with everything welded: the line of sight is fixed by
-// the axis angles the load-side encoders read.
-std::string rigidMini(const testing::TempDir& dir) {
-    std::ifstream in(testing::sourcePath("models/mini/mini.urdf"));
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // Drop the compliance and the M2 legs; weld the M2 unit to the BUS.
-    auto cut = [&](const std::string& from, const std::string& to) {
-        const auto a = xml.find(from), b = xml.find(to, a);
-        xml.erase(a, b + to.size() - a);
-    };
-    cut("<bs:compliance joint=\"bus_mount\"", "/>");
-    cut("<bs:beam name=\"leg_upper\"", "</bs:beam>");
-    cut("<bs:beam name=\"leg_lower\"", "</bs:beam>");
-    xml.insert(xml.find("<bs:drive"), "<joint name=\"m2_weld\" type=\"fixed\"><parent link=\"bus\"/><child link=\"m2_unit\"/>"
-                                      "<origin xyz=\"2.0 0 0\"/></joint>\n");
-    dir.write("control.yaml", [] {
-        std::ifstream c(testing::sourcePath("models/mini/control.yaml"));
-        return std::string((std::istreambuf_iterator<char>(c)), std::istreambuf_iterator<char>());
-    }());
-    return dir.write("rigid.urdf", xml).string();
-}
 
 TEST(ScanRuns, RigidStructureHasNoResidual) {
     testing::TempDir dir;
-    const std::string model = rigidMini(dir);
+    // Everything welded: the line of sight is fixed by the axis angles the
+    // load-side encoders read.
+    const std::string model = testing::writeMiniWithoutLegs(dir, "rigid.urdf", true);
     const std::string c = dir.write("scan.yaml", "name: rigid-scan\nmodel: rigid.urdf\ntype: scan\nsettling_s: 2\n"
                                                  "pose: {azimuth_deg: 10, elevation_deg: 40}\noutput: {frames_hz: 0}\n" +
                                                      std::string(testing::kSmallDaisyScan) + "  feedforward: true\n")

@@ -101,4 +101,19 @@ std::filesystem::path writeMiniBusStepCase(const TempDir& dir) {
                                      "torque_nm: 5000, time_s: 2}\n");
 }
 
+std::string writeMiniWithoutLegs(const TempDir& dir, const std::string& name, bool rigidMount) {
+    std::string xml = readText(sourcePath("models/mini/mini.urdf"));
+    auto cut = [&](const std::string& from, const std::string& to) {
+        const auto a = xml.find(from), b = xml.find(to, a);
+        xml.erase(a, b + to.size() - a);
+    };
+    if (rigidMount) cut("<bs:compliance joint=\"bus_mount\"", "/>");
+    cut("<bs:beam name=\"leg_upper\"", "</bs:beam>");
+    cut("<bs:beam name=\"leg_lower\"", "</bs:beam>");
+    xml.insert(xml.find("<bs:drive"), "<joint name=\"m2_weld\" type=\"fixed\"><parent link=\"bus\"/><child "
+                                      "link=\"m2_unit\"/><origin xyz=\"2.0 0 0\"/></joint>\n");
+    dir.write("control.yaml", readText(sourcePath("models/mini/control.yaml")));
+    return dir.write(name, xml).string();
+}
+
 }  // namespace boresight::testing

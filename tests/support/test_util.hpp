@@ -45,6 +45,14 @@ int ffprobeInt(const std::string& file, const std::string& entry, std::string* t
 /// tilt, ~ 1 / stiffness (the sensitivity tests' known elasticity).
 std::filesystem::path writeMiniBusStepCase(const TempDir& dir);
 
+/// The mini telescope (models/mini/mini.urdf) without its two M2 legs, the
+/// M2 unit welded to the BUS, written as `name` into `dir` with the mini
+/// control.yaml beside it; returns its path. With `rigidMount` the BUS mount
+/// compliance goes too (a rigid structure: the line of sight is fixed by the
+/// encoders); without, the BUS sags on it under gravity (4.6" cos EL) and,
+/// without the stiff legs, the integrator takes long steps.
+std::string writeMiniWithoutLegs(const TempDir& dir, const std::string& name, bool rigidMount);
+
 /// Absolute path of a file in the source tree.
 std::string sourcePath(const std::string& relative);
 
