@@ -17,14 +17,12 @@ constexpr int kMinNodes = 4;                             // > 3 terms: the resid
 
 Eigen::RowVector3d basis(double el) { return {1.0, std::cos(el), std::sin(el)}; }
 
-double evalTerms(const std::array<double, 3>& c, double el) {
-    return c[0] + c[1] * std::cos(el) + c[2] * std::sin(el);
-}
-
 }  // namespace
 
 pointing::SkyOffset PointingModel::at(double elevation) const {
-    return {evalTerms(xel, elevation), evalTerms(el, elevation)};
+    // Once per control sample (the recorder): one cos and one sin for both.
+    const double c = std::cos(elevation), s = std::sin(elevation);
+    return {xel[0] + xel[1] * c + xel[2] * s, el[0] + el[1] * c + el[2] * s};
 }
 
 std::vector<double> pointingModelNodes(double elMin, double elMax) {
