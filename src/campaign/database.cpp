@@ -127,7 +127,6 @@ private:
 
 /// The figure parts, in column order; the summary.json key is PART_arcsec.
 const char* const kFigureParts[] = {"pe", "control", "residual", "pe_corrected", "residual_corrected"};
-constexpr int kVersion1Parts = 3;   // the parts a schema 1 file has
 
 /// Whether `column` (a figure column) exists in a file of `schemaVersion`.
 bool figureColumnExists(const std::string& column, int schemaVersion) {
@@ -315,9 +314,8 @@ Database::Database(const std::string& path, bool readOnly) : path_(path) {
             else if (*v == "1") {
                 // Upgrade: the columns after the pointing model (NULL for the cases run before).
                 transaction([&] {
-                    const std::vector<std::string>& cols = figureColumns();
-                    for (std::size_t i = kVersion1Parts * 6; i < cols.size(); ++i)
-                        exec("ALTER TABLE cases ADD COLUMN " + cols[i] + " REAL");
+                    for (const std::string& c : figureColumns())
+                        if (!figureColumnExists(c, 1)) exec("ALTER TABLE cases ADD COLUMN " + c + " REAL");
                     setMeta("schema_version", "2");
                 });
             }
