@@ -160,10 +160,18 @@ Eigen::MatrixXd toSpatial(const Eigen::MatrixXd& A) {
     return B;
 }
 
+/// Inertia of a point mass m at p about the origin: m (|p|^2 1 - p p').
+SimTK::Mat33 pointMassInertia(double m, const SimTK::Vec3& p) {
+    return m * ((~p * p) * SimTK::Mat33(1) - p * ~p);
+}
+
+/// Inertia of a thin disc about its axis `axis` (unit): j about it, j/2 about diameters.
+SimTK::Mat33 discInertia(double j, const SimTK::Vec3& axis) { return j * (0.5 * SimTK::Mat33(1) + 0.5 * axis * ~axis); }
+
 bool validRigid(double m, const SimTK::Vec3& firstMoment, const SimTK::Mat33& J_F) {
     if (!(m > 0)) return false;
     const SimTK::Vec3 c = firstMoment / m;
-    const SimTK::Mat33 Jc = J_F - m * ((~c * c) * SimTK::Mat33(1) - c * ~c);
+    const SimTK::Mat33 Jc = J_F - pointMassInertia(m, c);
     Eigen::Matrix3d E;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) E(i, j) = 0.5 * (Jc(i, j) + Jc(j, i));
@@ -456,7 +464,7 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     SimTK::Vec3 leanFirst(0);
     SimTK::Mat33 leanJ(0);    // about F
     {
-        const SimTK::Mat33 Jc = J - m * ((~c * c) * SimTK::Mat33(1) - c * ~c);
+        const SimTK::Mat33 Jc = J - pointMassInertia(m, c);
         const double T = std::max(1e-300, Jc(0, 0) + Jc(1, 1) + Jc(2, 2));
         constexpr int kPlacements = 20;   // mass-centre positions tried between c and the central axis
         for (int j = 0; j < nm && leanPossible; ++j) {
@@ -476,51 +484,48 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
                 const SimTK::Vec3 ah = a / an;
                 l.p = c;
                 l.m = 1e-9 * m;
-                l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * ah * ~ah);
+                l.Jp = discInertia(jd, ah);
                 l.w = a / jd;
                 l.v0 = -SimTK::cross(l.w, l.p);
-                leanMass += l.m;
-                leanFirst += l.m * l.p;
-                leanJ += l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p);
-                continue;
-            }
-            // The body: mass m_j at p plus a disc about the angular momentum
-            // about p, a_p = a - p x b (principal moments j, j/2, j/2), sharing
-            // the unit modal mass: |b|^2 / m_j + |a_p|^2 / j = 1. Its cost, the
-            // mass and the inertia about c it takes, relative to the body's,
-            // m_j (1/m + 2 |p - c|^2 / T) + 2 j / T = A / (1 - beta) + B / beta,
-            // is least at beta = sqrt(B) / (sqrt(A) + sqrt(B)): cost
-            // (sqrt(A) + sqrt(B))^2. p is chosen on the segment from c to the
-            // central axis of the momentum (p* = b x a / |b|^2, where a_p is
-            // only the pitch part).
-            const SimTK::Vec3 pStar = SimTK::cross(b, a) / (bn * bn);
-            double best = std::numeric_limits<double>::infinity();
-            for (int k = 0; k <= kPlacements; ++k) {
-                const double t = double(k) / kPlacements;
-                const SimTK::Vec3 p = c + t * (pStar - c);
-                const SimTK::Vec3 ap = a - SimTK::cross(p, b);
-                const double d2 = (p - c).normSqr();
-                const double A = bn * bn * (1 / m + 2 * d2 / T), B = 2 * ap.normSqr() / T;
-                const double cost = std::pow(std::sqrt(A) + std::sqrt(B), 2);
-                if (!(cost < best)) continue;
-                best = cost;
-                const double beta = std::sqrt(B) / (std::sqrt(A) + std::sqrt(B));
-                l = Lean();
-                l.p = p;
-                l.m = bn * bn / (1 - beta);
-                const SimTK::Vec3 vc = b / l.m;
-                if (beta > 0) {
-                    const double apn = ap.norm();
-                    const double jd = apn * apn / beta;
-                    const SimTK::Vec3 ah = ap / apn;
-                    l.Jp = jd * (0.5 * SimTK::Mat33(1) + 0.5 * ah * ~ah);
-                    l.w = ap / jd;   // J_p w = a_p for the disc about a_p
+            } else {
+                // The body: mass m_j at p plus a disc about the angular momentum
+                // about p, a_p = a - p x b (principal moments j, j/2, j/2), sharing
+                // the unit modal mass: |b|^2 / m_j + |a_p|^2 / j = 1. Its cost, the
+                // mass and the inertia about c it takes, relative to the body's,
+                // m_j (1/m + 2 |p - c|^2 / T) + 2 j / T = A / (1 - beta) + B / beta,
+                // is least at beta = sqrt(B) / (sqrt(A) + sqrt(B)): cost
+                // (sqrt(A) + sqrt(B))^2. p is chosen on the segment from c to the
+                // central axis of the momentum (p* = b x a / |b|^2, where a_p is
+                // only the pitch part).
+                const SimTK::Vec3 pStar = SimTK::cross(b, a) / (bn * bn);
+                double best = std::numeric_limits<double>::infinity();
+                for (int k = 0; k <= kPlacements; ++k) {
+                    const double t = double(k) / kPlacements;
+                    const SimTK::Vec3 p = c + t * (pStar - c);
+                    const SimTK::Vec3 ap = a - SimTK::cross(p, b);
+                    const double d2 = (p - c).normSqr();
+                    const double A = bn * bn * (1 / m + 2 * d2 / T), B = 2 * ap.normSqr() / T;
+                    const double cost = std::pow(std::sqrt(A) + std::sqrt(B), 2);
+                    if (!(cost < best)) continue;
+                    best = cost;
+                    const double beta = std::sqrt(B) / (std::sqrt(A) + std::sqrt(B));
+                    l = Lean();
+                    l.p = p;
+                    l.m = bn * bn / (1 - beta);
+                    const SimTK::Vec3 vc = b / l.m;
+                    if (beta > 0) {
+                        const double apn = ap.norm();
+                        const double jd = apn * apn / beta;
+                        const SimTK::Vec3 ah = ap / apn;
+                        l.Jp = discInertia(jd, ah);
+                        l.w = ap / jd;   // J_p w = a_p for the disc about a_p
+                    }
+                    l.v0 = vc - SimTK::cross(l.w, l.p);
                 }
-                l.v0 = vc - SimTK::cross(l.w, l.p);
             }
             leanMass += l.m;
             leanFirst += l.m * l.p;
-            leanJ += l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p);
+            leanJ += l.Jp + pointMassInertia(l.m, l.p);
         }
     }
     auto proportionalValid = [&](double kappa) {
@@ -574,7 +579,7 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
         Eigen::Matrix<double, 6, 1> H;
         if (useLean) {
             const Lean& l = lean[j];
-            const SimTK::Mat33 J_F = kappa * (l.Jp + l.m * ((~l.p * l.p) * SimTK::Mat33(1) - l.p * ~l.p));
+            const SimTK::Mat33 J_F = kappa * (l.Jp + pointMassInertia(l.m, l.p));
             mp_F = SimTK::MassProperties(kappa * l.m, l.p, SimTK::Inertia(SimTK::SymMat33(J_F)));
             // H = I^-1 (sqrt(kappa) L_j) for the body's spatial inertia I = kappa I_j.
             const double sc = std::sqrt(kappa) / kappa;
