@@ -1,6 +1,12 @@
 # Fast-scan case: the default Lissajous-daisy at centre elevation 45 deg.
 # `boresight run` simulates it (no wind, duration = the scan);
 # `boresight scan preview` plots the pattern and axis profiles without simulating.
+# The mount as built: velocity and acceleration feedforward with the
+# imperfections, friction, ripple, noise and encoders of
+# models/atlast50/control-asbuilt.yaml (the same loops as control.yaml).
+# Without the `control:` line the ideal mount of control.yaml (next to the
+# model) runs it; `feedforward: false` leaves the scan to the position loops
+# alone (docs/scans.md, "What the servo non-idealities do").
 name: scan-lissajous-daisy-el45
 model: ../models/atlast50/atlast50.urdf
 type: scan
@@ -21,4 +27,5 @@ scan:
   limits:
     speed_deg_s: 3
     acceleration_deg_s2: 1
-  feedforward: false
+  feedforward: true
+control: ../models/atlast50/control-asbuilt.yaml

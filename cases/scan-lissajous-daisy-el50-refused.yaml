@@ -11,3 +11,5 @@ pose:
   elevation_deg: 50
 scan:
   pattern: lissajous_daisy
+  feedforward: true
+control: ../models/atlast50/control-asbuilt.yaml

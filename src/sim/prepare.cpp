@@ -169,16 +169,16 @@ void compile(PreparedCase& p, const CaseSpec& c, control::ControlConfig control,
     }
     checkControllerBounds(control, c.controlPath);
     if (opt.solver) cs.solver = *opt.solver;
+    if (cs.solver == Solver::Modal && c.scan)
+        throw InputError(opt.solver ? "" : c.file, opt.solver ? "--solver" : "solver",
+                         "the modal solver is linear about one pose, and a scan moves the axes through large angles: "
+                         "scan cases run with the nonlinear solver (docs/modal.md, \"Validity\")");
     if (cs.solver == Solver::Modal)
         for (const control::AxisConfig* a : {&control.az, &control.el})
             if (a->hasDriveForces())
                 throw InputError(c.controlPath, "axes." + a->axis + ".drive." + (a->friction.enabled() ? "friction" : "ripple"),
                                  "friction and torque ripple are forces of the nonlinear model: the modal solver "
                                  "(linear about one pose) does not have them; run with the nonlinear solver");
-    if (cs.solver == Solver::Modal && c.scan)
-        throw InputError(opt.solver ? "" : c.file, opt.solver ? "--solver" : "solver",
-                         "the modal solver is linear about one pose, and a scan moves the axes through large angles: "
-                         "scan cases run with the nonlinear solver (docs/modal.md, \"Validity\")");
 
     if (c.scan) {
         p.scan = makeScanCase(cs, spec);
