@@ -39,7 +39,15 @@ DEFAULTS = {
     "leg_top_radius": 6.5,        # on the M2 unit
     "leg_top_above_m2": 1.0,      # feet on the M2 unit, behind the M2 vertex (sky side)
     "nasmyth_y": 19.5,            # platform girder line, beside the tower (|y|)
-    "nasmyth_root_x": -8.0,       # girder root on the azimuth structure (behind the EL axis)
+    "nasmyth_root_x": -8.0,       # girder root on the tower (behind the EL axis)
+    # The body the platforms (and so the cabins and the receiver) are rooted on:
+    # "el_bearings", the tower tops beyond the towers' compliance (where the
+    # platforms are built: on the towers beside the bearings, so that the
+    # receiver moves with the bearings when the towers sway), or
+    # "az_structure" (the base of the towers, as before 2026-12-18: then the
+    # towers' sway reads as a receiver decentre that the real telescope does
+    # not have).
+    "nasmyth_parent": "el_bearings",
     "nasmyth_length": 8.0,        # cantilever length, forward along x
     "nasmyth_z": 27.0,            # platform level (site frame)
     # masses [kg]
@@ -490,18 +498,24 @@ def build(p, outdir):
         w("  </bs:beam>")
 
     # Nasmyth platforms.
-    w("  <!-- Nasmyth platforms: box girders cantilevered forward from the azimuth-structure towers,")
-    w("       beside the elevation bearings, each carrying an instrument cabin at the Nasmyth focus. -->")
+    w("  <!-- Nasmyth platforms: box girders cantilevered forward from the towers beside the elevation")
+    w("       bearings (rooted on the tower tops, el_bearings, so that the cabins and the receiver move")
+    w("       with the bearings when the towers sway), each carrying an instrument cabin at the Nasmyth focus. -->")
     zn = p["nasmyth_z"] - p["track_height"]
+    # The line in the parent's frame (el_bearings: the A frame shifted up to the EL axis).
+    npar = p["nasmyth_parent"]
+    if npar not in ("el_bearings", "az_structure"):
+        raise SystemExit("nasmyth_parent must be el_bearings or az_structure, got %r" % npar)
+    zn_par = zn - (z_el if npar == "el_bearings" else 0.0)
     for side, sgn in (("a", 1.0), ("b", -1.0)):
-        root = (p["nasmyth_root_x"], sgn * p["nasmyth_y"], zn)
-        end = (p["nasmyth_root_x"] + n_len, sgn * p["nasmyth_y"], zn)
+        root = (p["nasmyth_root_x"], sgn * p["nasmyth_y"], zn_par)
+        end = (p["nasmyth_root_x"] + n_len, sgn * p["nasmyth_y"], zn_par)
         # Beam frame: x along the platform, z up; iz is the horizontal (lateral) bending.
         R = frame_from_line(root, end, (0, 0, 1))
         Rt = transpose(R)  # child (cabin) frame = azimuth-structure axes
         rpy = rpy_from_matrix(Rt)
-        w('  <bs:beam name="nasmyth_platform_%s" parent="az_structure" child="nasmyth_cabin_%s" segments="%d"'
-          ' section="nasmyth_girder" material="structural_steel">' % (side, side, p["nasmyth_segments"]))
+        w('  <bs:beam name="nasmyth_platform_%s" parent="%s" child="nasmyth_cabin_%s" segments="%d"'
+          ' section="nasmyth_girder" material="structural_steel">' % (side, npar, side, p["nasmyth_segments"]))
         w('    <line start="%s" end="%s" up="0 0 1"/>' % (fmt(root), fmt(end)))
         w('    <damping ratio="%.4g" frequency="%.4g"/>' % (p["beam_damping_ratio"], fd))
         w('    <child_origin xyz="0 0 0" rpy="%s"/>' % fmt(rpy))

@@ -32,8 +32,8 @@
     <visual><geometry><mesh filename="meshes/el_structure.obj"/></geometry><material name="paint_white"/></visual>
   </link>
   <link name="counterweight">
-    <inertial><origin xyz="0 0 0"/><mass value="381297"/>
-      <inertia ixx="1.10894e+07" iyy="1.58874e+06" izz="1.10894e+07" ixy="0" ixz="0" iyz="0"/></inertial>
+    <inertial><origin xyz="0 0 0"/><mass value="381299"/>
+      <inertia ixx="1.10894e+07" iyy="1.58875e+06" izz="1.10894e+07" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><geometry><mesh filename="meshes/counterweight.obj"/></geometry><material name="counterweight"/></visual>
   </link>
   <link name="bus">
@@ -65,7 +65,7 @@
     <origin xyz="0 0 0"/><axis xyz="0 -1 0"/>
     <limit lower="0.0872664626" upper="1.579522973" effort="0" velocity="0.06108652382"/></joint>
   <joint name="counterweight_mount" type="fixed"><parent link="el_structure"/><child link="counterweight"/>
-    <origin xyz="-11 0 2.55706"/></joint>
+    <origin xyz="-11 0 2.55705"/></joint>
   <joint name="bus_mount" type="fixed"><parent link="el_structure"/><child link="bus"/>
     <origin xyz="6 0 0"/></joint>
   <!-- The counterweight's mass is computed when the model is loaded so that the elevation
@@ -75,10 +75,10 @@
   <!-- Property cards: named once, used by the beams below (one edit changes every user;
        --set 'bs:section[leg_tube]@iz=...' changes the card). -->
   <bs:material name="structural_steel" young="2.1e+11" shear="8.1e+10" density="7850"/>
-  <bs:section name="leg_tube" area="0.0335531" iy="0.00492989" iz="0.000260108" j="0.000853274" shear_y="0.5" shear_z="0.5"/>
-  <bs:section name="nasmyth_girder" area="0.189472" iy="0.118149" iz="0.0997647" j="0.162371" shear_y="0.4" shear_z="0.4"/>
+  <bs:section name="leg_tube" area="0.0335556" iy="0.00493075" iz="0.000260397" j="0.000854139" shear_y="0.5" shear_z="0.5"/>
+  <bs:section name="nasmyth_girder" area="0.189584" iy="0.118259" iz="0.100049" j="0.162688" shear_y="0.4" shear_z="0.4"/>
   <!-- Azimuth-structure towers and elevation bearings, lumped at the elevation axis. -->
-  <bs:compliance joint="el_bearing_support" stiffness="2.74083e+08 3.37903e+08 3e+09 6e+11 6e+11 1.5e+12"
+  <bs:compliance joint="el_bearing_support" stiffness="3.1399e+08 4.13512e+08 3e+09 6e+11 6e+11 1.5e+12"
                  damping_ratio="0.02" damping_frequency="2"/>
   <!-- Isostatic BUS interface (three bipods), in the BUS frame: x = optical axis. -->
   <bs:compliance joint="bus_mount" stiffness="2e+09 1.2e+09 1.2e+09 4e+11 2.5e+11 2.5e+11"
@@ -106,23 +106,24 @@
     <added_mass per_length="120"/>
     <damping ratio="0.01" frequency="2"/>
   </bs:beam>
-  <!-- Nasmyth platforms: box girders cantilevered forward from the azimuth-structure towers,
-       beside the elevation bearings, each carrying an instrument cabin at the Nasmyth focus. -->
-  <bs:beam name="nasmyth_platform_a" parent="az_structure" child="nasmyth_cabin_a" segments="1" section="nasmyth_girder" material="structural_steel">
-    <line start="-8 19.5 25.5" end="0 19.5 25.5" up="0 0 1"/>
+  <!-- Nasmyth platforms: box girders cantilevered forward from the towers beside the elevation
+       bearings (rooted on the tower tops, el_bearings, so that the cabins and the receiver move
+       with the bearings when the towers sway), each carrying an instrument cabin at the Nasmyth focus. -->
+  <bs:beam name="nasmyth_platform_a" parent="el_bearings" child="nasmyth_cabin_a" segments="1" section="nasmyth_girder" material="structural_steel">
+    <line start="-8 19.5 -3" end="0 19.5 -3" up="0 0 1"/>
     <damping ratio="0.01" frequency="2"/>
     <child_origin xyz="0 0 0" rpy="0 -0 0"/>
   </bs:beam>
-  <bs:beam name="nasmyth_platform_b" parent="az_structure" child="nasmyth_cabin_b" segments="1" section="nasmyth_girder" material="structural_steel">
-    <line start="-8 -19.5 25.5" end="0 -19.5 25.5" up="0 0 1"/>
+  <bs:beam name="nasmyth_platform_b" parent="el_bearings" child="nasmyth_cabin_b" segments="1" section="nasmyth_girder" material="structural_steel">
+    <line start="-8 -19.5 -3" end="0 -19.5 -3" up="0 0 1"/>
     <damping ratio="0.01" frequency="2"/>
     <child_origin xyz="0 0 0" rpy="0 -0 0"/>
   </bs:beam>
   <!-- Two-mass drives, load-side units: reflected motor inertia, drive stiffness, damping. -->
-  <bs:drive joint="az" axis="az" motor_inertia="1.08223e+08" stiffness="2.35985e+11" damping="4.5201e+08" torque_limit="4.00687e+07"
+  <bs:drive joint="az" axis="az" motor_inertia="1.08225e+08" stiffness="2.44074e+11" damping="4.59694e+08" torque_limit="4.00691e+07"
              acceleration_limit="0.03490658504"/>
   <bs:encoder joint="az" side="load"/>
-  <bs:drive joint="el" axis="el" motor_inertia="5.044e+07" stiffness="6e+11" damping="4.92049e+08" torque_limit="1.32052e+07"
+  <bs:drive joint="el" axis="el" motor_inertia="5.04401e+07" stiffness="6e+11" damping="4.92049e+08" torque_limit="1.32052e+07"
              acceleration_limit="0.02617993878"/>
   <bs:encoder joint="el" side="load"/>
   <!-- Aerodynamic coefficients. Dish: solid paraboloid, coefficients against the angle between the
