@@ -53,11 +53,13 @@ std::string yamlPath(const std::string& p) { return fs::absolute(p).lexically_no
 /// A number as the tour's case files spell it: the shortest text that reads back the same.
 std::string yamlNumber(double v) { return formatShortest(v); }
 
-/// name, model, control, type and pose (EL 20 deg) of a tour case.
-void emitCaseHead(YAML::Emitter& e, const TourOptions& o, const std::string& name, const char* type) {
+/// name, model, control, type and pose (EL 20 deg) of a tour case; the
+/// controller is the tour's unless `control` names another.
+void emitCaseHead(YAML::Emitter& e, const TourOptions& o, const std::string& name, const char* type,
+                  const std::string& control = "") {
     e << YAML::Key << "name" << YAML::Value << name;
     e << YAML::Key << "model" << YAML::Value << yamlPath(o.modelPath);
-    e << YAML::Key << "control" << YAML::Value << yamlPath(tourControlPath(o));
+    e << YAML::Key << "control" << YAML::Value << yamlPath(control.empty() ? tourControlPath(o) : control);
     e << YAML::Key << "type" << YAML::Value << type;
     e << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "azimuth_deg"
       << YAML::Value << 0 << YAML::Key << "elevation_deg" << YAML::Value << 20 << YAML::EndMap;
@@ -224,6 +226,9 @@ void stepScan(TourContext& t) {
         const std::string name = ff ? "scan-el20-ff" : "scan-el20";
         res[name] = runTourCase(t, name, tourScanCaseYaml(t.opt, ff));
     }
+    const std::string asBuilt = tourAsBuiltControlPath(t.opt);
+    if (!asBuilt.empty())
+        res["scan-el20-asbuilt"] = runTourCase(t, "scan-el20-asbuilt", tourAsBuiltScanCaseYaml(t.opt, asBuilt));
     scan::PreviewOptions po;
     po.limits = sim::axisLimitsFromModel(t.opt.spec);
     po.limitsSource = "from the model";
@@ -238,6 +243,9 @@ void stepScan(TourContext& t) {
                            (t.dir / "scan_el20_ff_pe").string());
     viz::writePointingPlot(res["scan-el20"], "Lissajous-daisy scan at EL 20 deg, feedforward off",
                            (t.dir / "scan_el20_pe").string());
+    if (!asBuilt.empty())
+        viz::writePointingPlot(res["scan-el20-asbuilt"], "Lissajous-daisy scan at EL 20 deg, the mount as built",
+                               (t.dir / "scan_el20_asbuilt_pe").string());
     t.report << "## 5. Fast scan\n\n"
              << "The Lissajous-daisy (docs/scans.md) at EL 20 deg, time-scaled to 3 deg/s and 1 deg/s^2 on the sky "
                 "and checked against the axis limits of the model; no wind.\n\n"
@@ -249,7 +257,16 @@ void stepScan(TourContext& t) {
                 "sag over the pattern's elevation range (quasi-static, included by the dynamic-PE definition). The "
                 "rows after the pointing model have that sag removed at each sample's commanded elevation "
                 "(docs/pointing.md, \"Pointing model\"): what the servo and the structure's dynamics leave.\n\n"
-             << "![scan](scan_el20_ff_pe.png)\n\n![scan, no feedforward](scan_el20_pe.png)\n\n"
+             << "![scan](scan_el20_ff_pe.png)\n\n![scan, no feedforward](scan_el20_pe.png)\n\n";
+    if (!asBuilt.empty())
+        t.report << "**The mount as built**: the same scan with feedforward on, run with `" << asBuilt
+                 << "`: the same loops with the feedforward's inertia error and latency, bearing friction, torque "
+                    "ripple and noise and finite encoders (each value and its reasoning in the file; what each "
+                    "costs: docs/scans.md, \"What the servo non-idealities do\"). The shipped scan cases run "
+                    "this way:\n\n"
+                 << decompositionTable(res["scan-el20-asbuilt"])
+                 << "\n![scan, as built](scan_el20_asbuilt_pe.png)\n\n";
+    t.report
              << "Axis profiles: [scan_preview/scan_profiles.png](scan_preview/scan_profiles.png); runs in "
                 "[runs/](runs/).\n\n";
 }
@@ -326,6 +343,17 @@ std::string tourControlPath(const TourOptions& o) {
     return o.controlPath.empty() ? control::defaultControlPath(o.modelPath) : o.controlPath;
 }
 
+std::string tourAsBuiltControlPath(const TourOptions& o) {
+    if (o.asBuiltControlPath == "none") return "";
+    if (!o.asBuiltControlPath.empty()) {
+        if (!fs::is_regular_file(o.asBuiltControlPath))
+            throw InputError("", "--asbuilt-control", "no such file: " + o.asBuiltControlPath);
+        return o.asBuiltControlPath;
+    }
+    const fs::path beside = fs::path(tourControlPath(o)).parent_path() / "control-asbuilt.yaml";
+    return fs::is_regular_file(beside) ? beside.string() : "";
+}
+
 std::string tourWindCaseYaml(const TourOptions& o) {
     YAML::Emitter e;
     e.SetIndent(2);
@@ -343,11 +371,13 @@ std::string tourWindCaseYaml(const TourOptions& o) {
     return emitted(e);
 }
 
-std::string tourScanCaseYaml(const TourOptions& o, bool feedforward) {
+namespace {
+
+std::string scanCaseYaml(const TourOptions& o, const std::string& name, bool feedforward, const std::string& control) {
     YAML::Emitter e;
     e.SetIndent(2);
     e << YAML::BeginMap;
-    emitCaseHead(e, o, feedforward ? "scan-el20-ff" : "scan-el20", "scan");
+    emitCaseHead(e, o, name, "scan", control);
     e << YAML::Key << "settling_s" << YAML::Value << 7;
     e << YAML::Key << "scan" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "pattern" << YAML::Value << "lissajous_daisy";
@@ -365,8 +395,19 @@ std::string tourScanCaseYaml(const TourOptions& o, bool feedforward) {
     return emitted(e);
 }
 
+}  // namespace
+
+std::string tourScanCaseYaml(const TourOptions& o, bool feedforward) {
+    return scanCaseYaml(o, feedforward ? "scan-el20-ff" : "scan-el20", feedforward, "");
+}
+
+std::string tourAsBuiltScanCaseYaml(const TourOptions& o, const std::string& asBuiltControl) {
+    return scanCaseYaml(o, "scan-el20-asbuilt", true, asBuiltControl);
+}
+
 TourResult runTour(const TourOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
+    tourAsBuiltControlPath(o);  // a named file that does not exist stops the tour before it starts
     TourContext t{o, o.log ? *o.log : std::cout, fs::path(o.outDir), {}};
     fs::create_directories(t.dir);
     TourResult result;

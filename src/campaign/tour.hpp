@@ -4,7 +4,8 @@
 // its outputs into the tour folder and a section of OUT/README.md that says
 // what was computed and how to read it: the model, its modes, the servo loops
 // (margins table and Bode plots), tracking in wind, the fast scan with and
-// without feedforward, a wind sweep as a campaign, and an animation.
+// without feedforward (and as built, when the model has an as-built
+// controller file), a wind sweep as a campaign, and an animation.
 // Outputs: OUT/README.md explains each (README.md, "A 5-minute tour").
 #include <iosfwd>
 #include <string>
@@ -27,6 +28,10 @@ struct TourOptions {
     model::ModelSpec spec;           ///< the model as loaded (with its overrides): model, modes and control steps
     std::string modelPath;           ///< the model file as given: the tour's cases name it (absolute)
     std::string controlPath;         ///< "" = control.yaml next to the model
+    /// Controller of a third scan run, the mount as built (feedforward on): ""
+    /// = control-asbuilt.yaml beside the controller file when it exists (none
+    /// otherwise), "none" = no such run.
+    std::string asBuiltControlPath;
     std::string outDir = "tour";
     double windSpeedMs = 9.0;        ///< RMS wind speed of the tracking case
     double windDurationS = 120.0;    ///< simulated length of the wind case
@@ -54,8 +59,15 @@ TourResult runTour(const TourOptions& o);
 /// are absolute.
 std::string tourWindCaseYaml(const TourOptions& o);
 std::string tourScanCaseYaml(const TourOptions& o, bool feedforward);
+/// The same scan with feedforward on, named scan-el20-asbuilt, run with the
+/// controller file `asBuiltControl` (absolute in the text).
+std::string tourAsBuiltScanCaseYaml(const TourOptions& o, const std::string& asBuiltControl);
 
 /// The controller file the tour uses: o.controlPath, or control.yaml next to the model.
 std::string tourControlPath(const TourOptions& o);
+/// The as-built controller file of the third scan run, "" for none (see
+/// TourOptions::asBuiltControlPath). A named file that does not exist is an
+/// InputError naming --asbuilt-control.
+std::string tourAsBuiltControlPath(const TourOptions& o);
 
 }  // namespace boresight::campaign

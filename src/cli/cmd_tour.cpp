@@ -18,6 +18,7 @@ struct TourArgs {
     ModelOptions model;
     std::string out = "tour";
     std::string control;       // "" = control.yaml next to the model
+    std::string asBuiltControl;  // "" = control-asbuilt.yaml beside it if present; "none" = no as-built scan
     double windSpeed = 9.0;
     double windDuration = 120.0;
     double sweepDuration = 30.0;
@@ -48,6 +49,7 @@ void run(const TourArgs& a) {
     o.spec = a.model.load();
     o.modelPath = a.model.path;
     o.controlPath = a.control;
+    o.asBuiltControlPath = a.asBuiltControl;
     o.outDir = a.out;
     o.windSpeedMs = a.windSpeed;
     o.windDurationS = a.windDuration;
@@ -72,6 +74,9 @@ CommandRegistrar reg(10, [](CLI::App& app) {
     args->model.addTo(*cmd);
     cmd->add_option("--out", args->out, "Output folder (default: tour)");
     cmd->add_option("--control", args->control, "Controller file (default: control.yaml next to the model)");
+    cmd->add_option("--asbuilt-control", args->asBuiltControl,
+                    "Controller file of a third scan run, the mount as built, feedforward on (default: "
+                    "control-asbuilt.yaml beside the controller file, when it exists; 'none' for no such run)");
     cmd->add_option("--wind-speed", args->windSpeed, "RMS wind speed of the tracking case, m/s (default 9)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--wind-duration", args->windDuration, "Simulated length of the wind case, s (default 120)")

@@ -69,6 +69,40 @@ TEST(TourCases, ScanCasesDifferOnlyInNameAndFeedforward) {
     EXPECT_TRUE(c.scan->at("feedforward").asBool());
 }
 
+TEST(TourCases, AsBuiltScanIsTheFeedforwardScanWithItsController) {
+    const campaign::TourOptions o = tourOptions();
+    const std::string asBuilt = campaign::tourAsBuiltControlPath(o);
+    EXPECT_EQ(absolute(asBuilt), absolute(sourcePath("models/atlast50/control-asbuilt.yaml")));
+    std::string expected = campaign::tourScanCaseYaml(o, true);
+    expected.replace(0, std::string("name: scan-el20-ff").size(), "name: scan-el20-asbuilt");
+    const std::string control = absolute(campaign::tourControlPath(o));
+    expected.replace(expected.find(control), control.size(), absolute(asBuilt));
+    EXPECT_EQ(campaign::tourAsBuiltScanCaseYaml(o, asBuilt), expected);
+    const sim::CaseSpec c =
+        sim::parseCase(YamlNode::loadString(campaign::tourAsBuiltScanCaseYaml(o, asBuilt), "asbuilt.yaml"), "");
+    EXPECT_EQ(absolute(c.controlPath), absolute(asBuilt));
+}
+
+TEST(TourCases, AsBuiltControllerIsFoundBesideTheControllerOrRefused) {
+    campaign::TourOptions o = tourOptions();
+    o.asBuiltControlPath = "none";
+    EXPECT_EQ(campaign::tourAsBuiltControlPath(o), "");
+    TempDir tmp;
+    const fs::path ctl = tmp.path() / "ctl.yaml";
+    fs::copy_file(sourcePath("models/atlast50/control.yaml"), ctl);
+    o.asBuiltControlPath.clear();
+    o.controlPath = ctl.string();
+    EXPECT_EQ(campaign::tourAsBuiltControlPath(o), "") << "no control-asbuilt.yaml beside ctl.yaml: no as-built run";
+    o.asBuiltControlPath = (tmp.path() / "missing.yaml").string();
+    try {
+        campaign::tourAsBuiltControlPath(o);
+        FAIL() << "a missing as-built controller file must be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--asbuilt-control"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("missing.yaml"), std::string::npos) << e.what();
+    }
+}
+
 TEST(TourCases, PathsThatNeedQuotingReadBackUnchanged) {
     // A model folder named like YAML syntax: string concatenation would have
     // written a case file that does not parse.
