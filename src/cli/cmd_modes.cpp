@@ -41,21 +41,17 @@ void run(const ModesArgs& a) {
         text << "Balance (bs:balance, line " << b.line << "): " << b.link << " " << formatGeneral(b.mass, 7)
              << " kg (file: " << formatGeneral(b.fileMass, 7) << " kg); mass centre of what the " << b.axis
              << " axis carries " << formatGeneral(b.residualOffset * 1e3, 3) << " mm from the axis\n";
-    // How exactly each superelement is realised (docs/model-format.md, "How a
-    // superelement becomes bodies"): a coupling scale below 1 means its modes'
-    // effective masses are too small on this reference link.
+    // How each superelement is realised (docs/model-format.md, "How a
+    // superelement becomes bodies"): exactly, as a chain of the coordinates
+    // coupled to the rigid motion and ground sliders for the others.
     for (const model::SuperelementInfo& se : sys->superelements) {
         const model::SuperelementRealisation& re = se.realisation;
         text << "Superelement " << se.name << " on " << se.link << ": " << re.modes.size() << " internal modes ("
              << formatGeneral(re.frequenciesHz.size() ? re.frequenciesHz(0) : 0.0, 4) << " to "
              << formatGeneral(re.frequenciesHz.size() ? re.frequenciesHz(re.frequenciesHz.size() - 1) : 0.0, 4)
-             << " Hz fixed-interface), " << formatGeneral(re.mass, 6) << " kg; "
-             << (re.couplingScale == 1.0
-                     ? std::string("realised exactly")
-                     : "NOT exact: coupling scale " + formatGeneral(re.couplingScale, 4) +
-                           ", effective masses of its modes x" + formatGeneral(re.couplingScale * re.couplingScale, 4) +
-                           " (make the reference link heavier)")
-             << "\n";
+             << " Hz fixed-interface), " << formatGeneral(re.mass, 6) << " kg; realised exactly: "
+             << re.coupledModes << " coordinates coupled to the rigid motion (a chain from " << se.link << "), "
+             << re.modes.size() - static_cast<std::size_t>(re.coupledModes) << " uncoupled\n";
     }
     text << linear::modesTable(r, a.count);
     if (!a.json.empty()) {
@@ -68,7 +64,8 @@ void run(const ModesArgs& a) {
                                           {"internal_modes", se.realisation.modes.size()},
                                           {"mass_kg", se.realisation.mass},
                                           {"participation", se.realisation.participation},
-                                          {"coupling_scale", se.realisation.couplingScale}});
+                                          {"coupling_scale", se.realisation.couplingScale},
+                                          {"coupled_modes", se.realisation.coupledModes}});
         for (const model::BalanceSpec& b : spec.balances)
             j["balance"].push_back({{"link", b.link},
                                     {"axis", b.axis},

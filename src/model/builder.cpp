@@ -222,10 +222,8 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
         info.link = se.link;
         info.X_LF = se.X_LS * Transform(se.reduced->p_SF);
         info.reduced = *se.reduced;
-        const SimTK::MassProperties own_F = linkMass[se.link].get().calcTransformedMassProps(info.X_LF);
         const std::string w = "line " + std::to_string(se.line) + ": <bs:superelement name=\"" + se.name + "\">";
-        info.realisation = realiseSuperelement(*se.reduced, se.dampingRatio, own_F, se.link == spec.rootLink,
-                                               se.external ? se.dataPath : spec.file, w);
+        info.realisation = realiseSuperelement(*se.reduced, se.dampingRatio, se.external ? se.dataPath : spec.file, w);
         const SuperelementRealisation& r = info.realisation;
         const Mat33 R_LF = info.X_LF.R().asMat33();
         const Vec3 c = r.shareCom_F;
@@ -432,21 +430,33 @@ std::unique_ptr<BuiltSystem> buildSystem(const ModelSpec& specIn, const BuildOpt
         frameSprings.push_back(f);
     }
 
-    // Mode bodies of superelements on their reference links.
+    // Mode bodies of superelements: the chain of coupled coordinates from the
+    // reference link, the uncoupled ones on ground sliders (craig_bampton.hpp).
     for (auto& info : bs.superelements) {
         MobilizedBody& ref = matter.updMobilizedBody(bs.linkBodies.at(info.link));
         info.reference = ref.getMobilizedBodyIndex();
-        for (std::size_t j = 0; j < info.realisation.modes.size(); ++j) {
-            const ModeBody& mbSpec = info.realisation.modes[j];
+        const auto& modes = info.realisation.modes;
+        for (std::size_t j = 0; j < modes.size(); ++j) {
+            const ModeBody& mbSpec = modes[j];
             SimTK::Body body = SimTK::Body::Rigid(mbSpec.massProps_A);
-            const Transform X_PA = info.X_LF * mbSpec.X_FA;
+            MobilizedBody* parent = &ref;
+            Transform X_PA = info.X_LF * mbSpec.X_FA;
+            if (mbSpec.parent == ModeBody::kGround) {
+                parent = &matter.updGround();
+                X_PA = mbSpec.X_FA;
+            } else if (mbSpec.parent >= 0) {
+                const std::size_t pj = static_cast<std::size_t>(mbSpec.parent);
+                parent = &matter.updMobilizedBody(info.modeBodies.at(pj));
+                X_PA = ~modes[pj].X_FA * mbSpec.X_FA;   // the parent's body frame is its A at q = 0
+            }
             MobilizedBody mb;
-            if (mbSpec.slider) mb = MobilizedBody::Slider(ref, X_PA, body, Transform());
-            else mb = MobilizedBody::Screw(ref, X_PA, body, Transform(), mbSpec.pitch);
+            if (mbSpec.slider) mb = MobilizedBody::Slider(*parent, X_PA, body, Transform());
+            else mb = MobilizedBody::Screw(*parent, X_PA, body, Transform(), mbSpec.pitch);
             info.modeBodies.push_back(mb.getMobilizedBodyIndex());
             bs.elasticMobilizers.push_back(mb.getMobilizedBodyIndex());
+            // A ground slider's token mass is not the structure's: totalMass() leaves it out.
             addBody(info.name + "/mode" + std::to_string(j + 1), BodyKind::SuperelementMode, info.name, mb,
-                    mbSpec.massProps_A.getMass());
+                    mbSpec.parent == ModeBody::kGround ? 0.0 : mbSpec.massProps_A.getMass());
         }
     }
 

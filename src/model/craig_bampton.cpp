@@ -29,7 +29,8 @@ constexpr int kDenseLimit = 600;          // interior DOF up to which the dense 
 constexpr double kSymmetryTol = 1e-8;     // relative to the largest entry
 constexpr double kFloatingTol = 1e-6;     // |K[:, rigid]| relative to the largest entry
 constexpr double kRigidMassTol = 1e-3;    // rigid-body structure of M_rr, relative
-constexpr double kShareMargin = 1e-3;     // smallest mass fraction left on a free reference
+constexpr double kCoupledTol = 1e-12;     // participation below which a coordinate counts as uncoupled, relative
+constexpr double kGroundModeMass = 1e-6;  // token mass of an uncoupled coordinate's ground slider, relative to the body
 
 std::atomic<int> gReductions{0};
 
@@ -158,26 +159,6 @@ Eigen::MatrixXd toSpatial(const Eigen::MatrixXd& A) {
     B.topRows(3) = A.middleRows(3, 3);
     B.middleRows(3, 3) = A.topRows(3);
     return B;
-}
-
-/// Inertia of a point mass m at p about the origin: m (|p|^2 1 - p p').
-SimTK::Mat33 pointMassInertia(double m, const SimTK::Vec3& p) {
-    return m * ((~p * p) * SimTK::Mat33(1) - p * ~p);
-}
-
-/// Inertia of a thin disc about its axis `axis` (unit): j about it, j/2 about diameters.
-SimTK::Mat33 discInertia(double j, const SimTK::Vec3& axis) { return j * (0.5 * SimTK::Mat33(1) + 0.5 * axis * ~axis); }
-
-bool validRigid(double m, const SimTK::Vec3& firstMoment, const SimTK::Mat33& J_F) {
-    if (!(m > 0)) return false;
-    const SimTK::Vec3 c = firstMoment / m;
-    const SimTK::Mat33 Jc = J_F - pointMassInertia(m, c);
-    Eigen::Matrix3d E;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) E(i, j) = 0.5 * (Jc(i, j) + Jc(j, i));
-    Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(E).eigenvalues();
-    const double tol = 1e-9 * std::max(1e-300, p.cwiseAbs().maxCoeff());
-    return p.minCoeff() >= -tol && p(0) + p(1) >= p(2) - tol;
 }
 
 }  // namespace
@@ -356,37 +337,6 @@ void checkReduced(const ReducedSuperelement& r, const std::string& file, const s
         throw InputError(file, w, "M[0:6, 0:6] is not the mass matrix of a rigid body about the interface");
 }
 
-Eigen::MatrixXd equalisingRotation(const Eigen::MatrixXd& P0) {
-    const int n = static_cast<int>(P0.rows());
-    Eigen::MatrixXd P = P0, Q = Eigen::MatrixXd::Identity(n, n);
-    const double t = P.trace() / n;
-    const double tol = 1e-14 * std::max(1e-300, std::abs(t)) ;
-    std::vector<bool> done(n, false);
-    for (int step = 0; step < n - 1; ++step) {
-        int i = -1, j = -1;
-        for (int k = 0; k < n; ++k) {
-            if (done[k]) continue;
-            if (P(k, k) > t + tol && (i < 0 || P(k, k) > P(i, i))) i = k;
-            if (P(k, k) < t - tol && (j < 0 || P(k, k) < P(j, j))) j = k;
-        }
-        if (i < 0 || j < 0) break;
-        // Rotation in the (i, j) plane making P(i, i) = t: with x = tan(theta),
-        // (d - t) x^2 + 2 b x + (a - t) = 0 has a real root since (a - t)(d - t) < 0.
-        const double a = P(i, i), d = P(j, j), b = P(i, j);
-        const double x = (-b - std::sqrt(b * b - (a - t) * (d - t))) / (d - t);
-        const double cs = 1.0 / std::sqrt(1 + x * x), sn = x * cs;
-        Eigen::MatrixXd G = Eigen::MatrixXd::Identity(n, n);
-        G(i, i) = cs;
-        G(j, i) = sn;
-        G(i, j) = -sn;
-        G(j, j) = cs;
-        P = G.transpose() * P * G;
-        Q = Q * G;
-        done[i] = true;
-    }
-    return Q;
-}
-
 void calcRigidMass(const ReducedSuperelement& r, double& mass, SimTK::Vec3& com_S) {
     SimTK::Vec3 c;
     SimTK::Mat33 J;
@@ -395,7 +345,6 @@ void calcRigidMass(const ReducedSuperelement& r, double& mass, SimTK::Vec3& com_
 }
 
 SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double defaultDampingRatio,
-                                            const SimTK::MassProperties& own, bool referenceFixed,
                                             const std::string& file, const std::string& w) {
     checkReduced(r, file, w);
     const int nm = r.nm();
@@ -433,182 +382,73 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     if (!(out.participation > 1e-12))
         throw InputError(file, w, "the internal modes do not couple to the rigid motion of the body "
                                   "(M[0:6, 6:] = 0): no mass is attached to the modes");
-    const Eigen::MatrixXd Q = equalisingRotation(P);
+
+    // The chain realisation (docs/model-format.md, "How a superelement
+    // becomes bodies"). In the eigen-basis of P = L' M_rr^-1 L (eigenvalues
+    // c_1 >= c_2 >= ..., in [0, 1) since the whole mass matrix is positive
+    // definite; at most 6 are non-zero, L having 6 rows) the coupled
+    // coordinates zeta_1..zeta_n are the hinges of a chain from the
+    // reference: hinge j with the spatial axis a_j = M_rr^-1 l_j / c_j, the
+    // body after hinge k carrying (c_k - c_{k+1}) M_rr (a scaled copy of the
+    // rigid body; c_{n+1} = 0) and the reference keeping (1 - c_1) M_rr. The
+    // bodies downstream of hinge j carry c_j M_rr and move with a_j, so the
+    // coupling is c_j M_rr a_j = l_j, the modal mass a_j' c_j M_rr a_j = 1 and
+    // the cross terms a_i' c_j M_rr a_j = l_i' M_rr^-1 l_j / c_i = 0: exact, with
+    // positive masses, on any reference. The uncoupled coordinates (l_j = 0)
+    // cannot sit below the reference at all (any body there moves with it):
+    // they are sliders from the ground, horizontal so that gravity does no work
+    // on them, with a token mass kGroundModeMass * m and the modal coordinate
+    // scaled to unit modal mass.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> pe(0.5 * (P + P.transpose()));
+    const Eigen::VectorXd cAsc = pe.eigenvalues();
+    Eigen::MatrixXd Q(nm, nm);
+    Eigen::VectorXd cj(nm);
+    for (int k = 0; k < nm; ++k) {   // descending
+        Q.col(k) = pe.eigenvectors().col(nm - 1 - k);
+        cj(k) = std::max(0.0, cAsc(nm - 1 - k));
+    }
     const Eigen::MatrixXd L = Lxi * Q;
-    const double s = out.participation;
-    const double cj = s / nm;
-
-    // Two realisations of the mode bodies (docs/model-format.md, "How a
-    // superelement becomes bodies"): each needs I_j H_j = L_j and
-    // H_j' I_j H_j = 1, and leaves M_rr - sum I_j on the reference.
-    //  - proportional: I_j = c_j M_rr (scaled copies of the whole body);
-    //    sum = s M_rr.
-    //  - lean: I_j a point mass between the mass centre and the central
-    //    axis of the momentum L_j plus a disc for the angular momentum about
-    //    it, the two sharing the modal mass, placed and split to take the
-    //    least; a translation-like coordinate costs about its translational
-    //    effective mass.
-    // The proportional one is used when it is exact (kappa = 1); otherwise
-    // the one that stays exact, or is least scaled, on this reference.
-    const SimTK::Vec3 ownFirst = own.getMass() * own.getMassCenter();
-    const SimTK::Mat33 ownJ(own.getUnitInertia().asSymMat33() * own.getMass());
-    struct Lean {
-        double m = 0;
-        SimTK::Vec3 p{0};
-        SimTK::Mat33 Jp{0};     // about p
-        SimTK::Vec3 w{0}, v0{0};  // hinge at kappa = 1: angular velocity, velocity of the point at F's origin
-    };
-    std::vector<Lean> lean(nm);
-    bool leanPossible = true;
-    double leanMass = 0;
-    SimTK::Vec3 leanFirst(0);
-    SimTK::Mat33 leanJ(0);    // about F
-    {
-        const SimTK::Mat33 Jc = J - pointMassInertia(m, c);
-        const double T = std::max(1e-300, Jc(0, 0) + Jc(1, 1) + Jc(2, 2));
-        constexpr int kPlacements = 20;   // mass-centre positions tried between c and the central axis
-        for (int j = 0; j < nm && leanPossible; ++j) {
-            const SimTK::Vec3 a(L(0, j), L(1, j), L(2, j)), b(L(3, j), L(4, j), L(5, j));
-            const double bn = b.norm();
-            Lean& l = lean[j];
-            if (!(a.norm() > 0) && !(bn > 0)) {
-                leanPossible = false;   // not coupled (the equalising rotation prevents it)
-                break;
-            }
-            if (a.norm() * std::sqrt(m / T) > 1e6 * bn) {
-                // (Nearly) pure angular momentum: a disc spinning about the axis
-                // of a through c, holding the whole modal mass (j = |a|^2), with
-                // a token mass at c that does not move.
-                const double an = a.norm();
-                const double jd = an * an;
-                const SimTK::Vec3 ah = a / an;
-                l.p = c;
-                l.m = 1e-9 * m;
-                l.Jp = discInertia(jd, ah);
-                l.w = a / jd;
-                l.v0 = -SimTK::cross(l.w, l.p);
-            } else {
-                // The body: mass m_j at p plus a disc about the angular momentum
-                // about p, a_p = a - p x b (principal moments j, j/2, j/2), sharing
-                // the unit modal mass: |b|^2 / m_j + |a_p|^2 / j = 1. Its cost, the
-                // mass and the inertia about c it takes, relative to the body's,
-                // m_j (1/m + 2 |p - c|^2 / T) + 2 j / T = A / (1 - beta) + B / beta,
-                // is least at beta = sqrt(B) / (sqrt(A) + sqrt(B)): cost
-                // (sqrt(A) + sqrt(B))^2. p is chosen on the segment from c to the
-                // central axis of the momentum (p* = b x a / |b|^2, where a_p is
-                // only the pitch part).
-                const SimTK::Vec3 pStar = SimTK::cross(b, a) / (bn * bn);
-                double best = std::numeric_limits<double>::infinity();
-                for (int k = 0; k <= kPlacements; ++k) {
-                    const double t = double(k) / kPlacements;
-                    const SimTK::Vec3 p = c + t * (pStar - c);
-                    const SimTK::Vec3 ap = a - SimTK::cross(p, b);
-                    const double d2 = (p - c).normSqr();
-                    const double A = bn * bn * (1 / m + 2 * d2 / T), B = 2 * ap.normSqr() / T;
-                    const double cost = std::pow(std::sqrt(A) + std::sqrt(B), 2);
-                    if (!(cost < best)) continue;
-                    best = cost;
-                    const double beta = std::sqrt(B) / (std::sqrt(A) + std::sqrt(B));
-                    l = Lean();
-                    l.p = p;
-                    l.m = bn * bn / (1 - beta);
-                    const SimTK::Vec3 vc = b / l.m;
-                    if (beta > 0) {
-                        const double apn = ap.norm();
-                        const double jd = apn * apn / beta;
-                        const SimTK::Vec3 ah = ap / apn;
-                        l.Jp = discInertia(jd, ah);
-                        l.w = ap / jd;   // J_p w = a_p for the disc about a_p
-                    }
-                    l.v0 = vc - SimTK::cross(l.w, l.p);
-                }
-            }
-            leanMass += l.m;
-            leanFirst += l.m * l.p;
-            leanJ += l.Jp + pointMassInertia(l.m, l.p);
-        }
-    }
-    auto proportionalValid = [&](double kappa) {
-        const double f = 1 - kappa * s;
-        return validRigid(own.getMass() + f * m, ownFirst + f * m * c, ownJ + f * J);
-    };
-    auto leanValid = [&](double kappa) {
-        return validRigid(own.getMass() + m - kappa * leanMass, ownFirst + m * c - kappa * leanFirst,
-                          ownJ + J - kappa * leanJ);
-    };
-    // Largest kappa in (0, 1] leaving a valid rigid inertia on the reference.
-    auto largestKappa = [&](const auto& valid) {
-        if (valid(1.0)) return 1.0;
-        double lo = 0, hi = 1;
-        for (int it = 0; it < 60; ++it) {
-            const double mid = 0.5 * (lo + hi);
-            (valid(mid) ? lo : hi) = mid;
-        }
-        return lo * (1 - kShareMargin);
-    };
-    double kappa = 1;
-    bool useLean = false;
-    if (!referenceFixed && !proportionalValid(1.0)) {
-        kappa = largestKappa(proportionalValid);
-        if (leanPossible) {
-            const double kLean = largestKappa(leanValid);
-            if (kLean > kappa) {
-                kappa = kLean;
-                useLean = true;
-            }
-        }
-    }
-    out.couplingScale = std::sqrt(kappa);
-    if (referenceFixed && !proportionalValid(1.0)) {
-        out.shareMass = 0;  // irrelevant on a site-fixed reference
-    } else if (useLean) {
-        out.shareMass = m - kappa * leanMass;
-        const SimTK::Vec3 first = m * c - kappa * leanFirst;
-        out.shareCom_F = std::abs(out.shareMass) > 1e-12 * m ? first / out.shareMass : c;
-        out.shareInertia_F = J - kappa * leanJ;
-    } else {
-        const double f = 1 - kappa * s;
-        out.shareMass = f * m;
-        out.shareCom_F = c;
-        out.shareInertia_F = f * J;
-    }
-
+    int nc = 0;   // coupled coordinates
+    while (nc < nm && nc < 6 && cj(nc) > kCoupledTol * cj(0)) ++nc;
+    if (!(cj(0) < 1))
+        throw InputError(file, w, "the mass matrix is not positive definite: the internal modes carry more than "
+                                  "the whole body's rigid mass (largest participation " + std::to_string(cj(0)) + ")");
+    out.couplingScale = 1;
+    out.coupledModes = nc;
+    out.shareMass = (1 - cj(0)) * m;
+    out.shareCom_F = c;
+    out.shareInertia_F = (1 - cj(0)) * J;
+    const double size = std::max(1.0, (c.norm() + std::sqrt(J.trace() / m)));
     for (int j = 0; j < nm; ++j) {
         ModeBody b;
-        SimTK::MassProperties mp_F;
-        Eigen::Matrix<double, 6, 1> H;
-        if (useLean) {
-            const Lean& l = lean[j];
-            const SimTK::Mat33 J_F = kappa * (l.Jp + pointMassInertia(l.m, l.p));
-            mp_F = SimTK::MassProperties(kappa * l.m, l.p, SimTK::Inertia(SimTK::SymMat33(J_F)));
-            // H = I^-1 (sqrt(kappa) L_j) for the body's spatial inertia I = kappa I_j.
-            const double sc = std::sqrt(kappa) / kappa;
-            for (int k = 0; k < 3; ++k) {
-                H(k) = sc * l.w[k];
-                H(3 + k) = sc * l.v0[k];
-            }
-        } else {
-            const double mj = kappa * cj * m;
-            H = MrrInv * L.col(j) * (std::sqrt(kappa) / (kappa * cj));
-            mp_F = SimTK::MassProperties(mj, c, SimTK::Inertia(SimTK::SymMat33(kappa * cj * J)));
+        if (j >= nc) {
+            b.parent = ModeBody::kGround;
+            b.slider = true;
+            const double mu = kGroundModeMass * m;
+            b.scale = std::sqrt(mu);
+            b.X_FA = SimTK::Transform();
+            b.massProps_A = SimTK::MassProperties(mu, SimTK::Vec3(0), SimTK::Inertia(0));
+            out.modes.push_back(b);
+            continue;
         }
+        b.parent = j == 0 ? ModeBody::kReference : j - 1;
+        const Eigen::Matrix<double, 6, 1> H = MrrInv * L.col(j) / cj(j);
+        const double share = cj(j) - (j + 1 < nc ? cj(j + 1) : 0.0);
+        const SimTK::MassProperties mp_F(share * m, c, SimTK::Inertia(SimTK::SymMat33(share * J)));
         const SimTK::Vec3 wv(H(0), H(1), H(2)), v(H(3), H(4), H(5));
         const double wn = wv.norm();
-        const double size = std::max(1.0, (c.norm() + std::sqrt(J.trace() / m)));
-        SimTK::Transform X_FA;
         if (wn * size < 1e-9 * v.norm()) {
             b.slider = true;
             b.scale = 1.0 / v.norm();
-            X_FA = SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(v), SimTK::XAxis), SimTK::Vec3(0));
+            b.X_FA = SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(v), SimTK::XAxis), SimTK::Vec3(0));
         } else {
             b.scale = 1.0 / wn;
             const SimTK::Vec3 axis = wv / wn;
             const SimTK::Vec3 point = SimTK::cross(wv, v) / (wn * wn);
             b.pitch = (~wv * v) / (wn * wn);
-            X_FA = SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis), point);
+            b.X_FA = SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis), point);
         }
-        b.X_FA = X_FA;
-        b.massProps_A = mp_F.calcTransformedMassProps(X_FA);
+        b.massProps_A = mp_F.calcTransformedMassProps(b.X_FA);
         out.modes.push_back(b);
     }
     out.K = Q.transpose() * lambda.asDiagonal() * Q;

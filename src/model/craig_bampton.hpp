@@ -41,12 +41,16 @@ int inlineReductionCount();
 /// Throws InputError naming `file`, the element and the reason.
 void checkReduced(const ReducedSuperelement& r, const std::string& file, const std::string& where);
 
-/// One internal coordinate realised as a body on a 1-DOF mobilizer attached to
-/// the reference link: a Screw (rotation theta about z of frame A, translation
-/// pitch * theta along z) or, for a pure translation, a Slider along x of A.
-/// The modal coordinate is zeta = scale * q.
+/// One internal coordinate realised as a body on a 1-DOF mobilizer: a Screw
+/// (rotation theta about z of frame A, translation pitch * theta along z) or,
+/// for a pure translation, a Slider along x of A. Coupled coordinates form a
+/// chain from the reference link (parent kReference, then the previous mode
+/// body); uncoupled ones are sliders from the ground (parent kGround, A = the
+/// ground frame: site x, horizontal). The modal coordinate is zeta = scale * q.
 struct ModeBody {
-    SimTK::Transform X_FA;           // mobilizer frame on the reference, in F
+    static constexpr int kReference = -1, kGround = -2;
+    int parent = kReference;         // kReference, kGround, or the index of the mode body it hangs from
+    SimTK::Transform X_FA;           // mobilizer frame, in F at the reference configuration (kGround: in the ground)
     bool slider = false;
     double pitch = 0;                // m/rad (Screw)
     double scale = 1;                // zeta per unit q
@@ -54,9 +58,8 @@ struct ModeBody {
 };
 
 struct SuperelementRealisation {
-    /// The superelement's rigid mass left on the reference link (may have a
-    /// negative mass when combined with the link's own), about F in F axes:
-    /// mass, mass centre, inertia about F.
+    /// The superelement's rigid mass left on the reference link, (1 - c_1)
+    /// M_rr, about F in F axes: mass, mass centre, inertia about F.
     double shareMass = 0;
     SimTK::Vec3 shareCom_F{0};
     SimTK::Mat33 shareInertia_F{0};
@@ -69,19 +72,13 @@ struct SuperelementRealisation {
     double mass = 0;                 // superelement mass, kg
     SimTK::Vec3 com_F{0};            // its mass centre in F
     double participation = 0;        // s = trace(L' Mrr^-1 L)
-    double couplingScale = 1;        // 1: exact; < 1: mode-to-reference coupling scaled (see docs)
+    double couplingScale = 1;        // 1: exact (the chain realisation always is; kept for the outputs)
+    int coupledModes = 0;            // coordinates coupled to the rigid motion (the chain, at most 6)
 };
 
-/// Realise a checked reduced superelement. `referenceOwn_F` are the mass
-/// properties the reference body has without the superelement (about F, in F
-/// axes); `referenceFixed` is true when the reference link is welded to the
-/// site (its inertia does not enter the equations of motion).
+/// Realise a checked reduced superelement (the chain of docs/model-format.md,
+/// "How a superelement becomes bodies"): exact on any reference link.
 SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double defaultDampingRatio,
-                                            const SimTK::MassProperties& referenceOwn_F, bool referenceFixed,
                                             const std::string& file, const std::string& where);
-
-/// Orthogonal Q with diag(Q' P Q) all equal to trace(P)/n (P symmetric);
-/// Chan-Li construction by n-1 plane rotations.
-Eigen::MatrixXd equalisingRotation(const Eigen::MatrixXd& P);
 
 }  // namespace boresight::model

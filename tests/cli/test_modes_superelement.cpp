@@ -1,6 +1,6 @@
-// `boresight modes` says how exactly each superelement is realised: a
-// cantilever on a hub of 50x its mass is exact, on a hub of its own mass the
-// coupling is scaled (docs/model-format.md, "Exactness condition").
+// `boresight modes` says how each superelement is realised: a cantilever on a
+// hub of 50x and of 1x its mass, both exact with the chain realisation
+// (docs/model-format.md, "How a superelement becomes bodies").
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -45,14 +45,16 @@ TEST(ModesCommand, SaysWhetherEachSuperelementIsRealisedExactly) {
         EXPECT_EQ(se["link"], "hub");
         EXPECT_EQ(se["internal_modes"], 6);
         EXPECT_NEAR(se["mass_kg"].get<double>(), 785.0, 1e-6);
-        if (factor == 50.0) {
-            EXPECT_EQ(se["coupling_scale"].get<double>(), 1.0);
-            EXPECT_NE(r.err.find("Superelement arm on hub: 6 internal modes"), std::string::npos) << r.err;
-            EXPECT_NE(r.err.find("realised exactly"), std::string::npos) << r.err;
-        } else {
-            EXPECT_LT(se["coupling_scale"].get<double>(), 1.0);
-            EXPECT_NE(r.err.find("NOT exact: coupling scale"), std::string::npos) << r.err;
-        }
+        // The chain realisation is exact on any hub (docs/model-format.md).
+        EXPECT_EQ(se["coupling_scale"].get<double>(), 1.0);
+        EXPECT_NE(r.err.find("Superelement arm on hub: 6 internal modes"), std::string::npos) << r.err;
+        // Rank 5: bending in y and z couples to two rigid directions each, the
+        // torsion mode to one, and no axial mode is among the first six.
+        EXPECT_NE(r.err.find("realised exactly: 5 coordinates coupled to the rigid motion (a chain from hub), 1 "
+                             "uncoupled"),
+                  std::string::npos)
+            << r.err;
+        EXPECT_EQ(se["coupled_modes"], 5);
     }
 }
 

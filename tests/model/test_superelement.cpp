@@ -248,8 +248,26 @@ TEST(Superelement, MassAndCentreOfMassEqualTheFeModel) {
     EXPECT_NEAR(sys->totalMass() / r.feMass, 1.0, kMassTol);
     SimTK::State s = sys->defaultState();
     sys->system.realize(s, SimTK::Stage::Position);
-    EXPECT_NEAR(sys->matter.calcSystemMass(s) / m, 1.0, kMassTol);
-    const SimTK::Vec3 com = sys->matter.calcSystemMassCenterLocationInGround(s);
+    // Simbody's system mass holds the token masses of the uncoupled
+    // coordinates' ground sliders too (kGroundModeMass each): not the
+    // structure's, so they are taken out here as totalMass() leaves them out.
+    const SuperelementInfo& se = sys->superelement("arm");
+    double groundMass = 0;
+    SimTK::Vec3 groundFirst(0);
+    int groundModes = 0;
+    for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
+        if (se.realisation.modes[j].parent != ModeBody::kGround) continue;
+        const SimTK::MobilizedBody& b = sys->matter.getMobilizedBody(se.modeBodies[j]);
+        groundMass += b.getBodyMass(s);
+        groundFirst += b.getBodyMass(s) * b.findStationLocationInGround(s, b.getBodyMassCenterStation(s));
+        ++groundModes;
+    }
+    EXPECT_EQ(groundModes, kModes - 6) << "a cantilever's modes couple in all six rigid directions";
+    EXPECT_LT(groundMass, 1e-5 * m);
+    const double systemMass = sys->matter.calcSystemMass(s) - groundMass;
+    EXPECT_NEAR(systemMass / m, 1.0, kMassTol);
+    const SimTK::Vec3 com = (sys->matter.calcSystemMass(s) * sys->matter.calcSystemMassCenterLocationInGround(s) -
+                             groundFirst) / systemMass;
     EXPECT_NEAR(com[0], r.feCom_S[0], kMassTol * kL);
     EXPECT_NEAR(com[0], kL / 2, kMassTol * kL);
     EXPECT_NEAR(com[1], 0, kMassTol * kL);
@@ -307,15 +325,17 @@ std::string hubInertial(double mass, double izz) {
 }
 
 TEST(Superelement, ModesCoupledToAMovingReference) {
-    // Hub mass and inertia 50x, 10x and 1x the beam's (m, m L^2 / 3 about the
-    // root): the coupled bending modes lie between pinned-free and clamped.
-    // Exact realisation (coupling scale 1) needs a hub heavy enough to carry
-    // what the mode bodies take from M_rr; the lightest hub is measured and
-    // reported only.
+    // Hub mass and inertia 50x, 10x, 1x and 0.1x the beam's (m, m L^2 / 3
+    // about the root): the coupled bending modes lie between pinned-free and
+    // clamped. The chain realisation is exact on any reference, so every hub
+    // must agree with the 40-segment bs:beam (whose own discretisation error
+    // is -0.06 to -0.5 %) as well as the heavy one. (Before the chain, the
+    // mode bodies on the hub needed a hub ten times the beam: the 1x hub was
+    // 20 % off on the first coupled bending mode.)
     constexpr double kCoupledTol = 0.01;
     const double m = kRho * kA * kL;
     const double beamIzz = m * kL * kL / 3;
-    for (double factor : {50.0, 10.0, 1.0}) {
+    for (double factor : {50.0, 10.0, 1.0, 0.1}) {
         const double hubMass = factor * m;
         const std::string inertial = hubInertial(hubMass, factor * beamIzz);
         ModelSpec se = loadModelSpecFromString(hubModel(inertial, true), "hub-se", ".");
@@ -323,18 +343,14 @@ TEST(Superelement, ModesCoupledToAMovingReference) {
         auto a = buildSystem(se, noGravity());
         auto b = buildSystem(beam, noGravity());
         const std::vector<double> fa = frequencies(*a), fb = frequencies(*b);
-        const double scale = a->superelement("arm").realisation.couplingScale;
-        std::cout << "[ measured ] hub mass " << hubMass << " kg: coupling scale " << scale
-                  << ", participation " << a->superelement("arm").realisation.participation << "\n";
+        std::cout << "[ measured ] hub mass " << hubMass << " kg: participation "
+                  << a->superelement("arm").realisation.participation << ", "
+                  << a->superelement("arm").realisation.coupledModes << " coupled coordinates\n";
         for (int k = 1; k <= 4; ++k)
             std::cout << "[ measured ]   mode " << k + 1 << ": superelement " << fa[k] << " Hz, bs:beam(40) " << fb[k]
                       << " Hz (" << 100 * (fa[k] / fb[k] - 1) << " %)\n";
-        // 50x: the proportional mode bodies are exact; 10x: only the lean ones
-        // (point masses and discs, which leave more of the mass on the hub).
-        if (factor >= 10.0) {
-            EXPECT_EQ(scale, 1.0);
-            for (int k = 1; k <= 3; ++k) EXPECT_NEAR(fa[k] / fb[k], 1.0, kCoupledTol) << "mode " << k + 1;
-        }
+        ASSERT_GE(std::min(fa.size(), fb.size()), 5u) << "hub " << factor;
+        for (int k = 1; k <= 4; ++k) EXPECT_NEAR(fa[k] / fb[k], 1.0, kCoupledTol) << "hub " << factor << " mode " << k + 1;
     }
 }
 
