@@ -8,6 +8,7 @@
 #include "src/common/format.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "wind/coherent_field.hpp"
 #include "wind/wind_blocks.hpp"
 #include "wind/wind_reader.hpp"
 #include "wind/wind_synth.hpp"
@@ -32,14 +33,47 @@ double rmsHorizontal(const WindSeries& s) {
 WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double durationS, unsigned long long seed,
                       const std::string& baseDir) {
     n.rejectUnknownKeys({"source", "speed_ms", "spectrum", "turbulence_intensity", "length_scale_m", "files", "columns",
-                         "block", "class_ms", "block_s", "speed_scale", "angle_of_attack_deg", "reference_height_m",
-                         "shear_exponent", "frozen_turbulence", "air_density_kg_m3", "ramp_s", "aerodynamic_damping"});
+                         "block", "class_ms", "block_s", "speed_scale", "rescale_to_ms", "angle_of_attack_deg",
+                         "reference_height_m", "shear_exponent", "frozen_turbulence", "air_density_kg_m3", "ramp_s",
+                         "aerodynamic_damping", "field", "profile", "roughness_length_m", "shear_fluctuations",
+                         "length_scale_law", "coherence_decay", "coherence_scale_m", "grid_spacing_m", "grid_width_m",
+                         "grid_bottom_m", "grid_top_m"});
     WindCase wc;
     SeriesWindSettings ws;
+    const std::string fieldKind = n.getString("field", "series");
+    if (fieldKind != "series" && fieldKind != "coherent")
+        n.at("field").fail("field must be 'series' or 'coherent', got '" + fieldKind + "'");
+    const bool coherent = fieldKind == "coherent";
     wc.angleOfAttackRad = units::degToRad(n.getDouble("angle_of_attack_deg", 0.0));
     ws.fromAzimuth = telescopeAzimuth + wc.angleOfAttackRad;
     ws.referenceHeightM = n.getDoubleIn("reference_height_m", 10.0, 0.1, 1000.0);
     ws.shearExponent = n.getDoubleIn("shear_exponent", 0.15, 0.0, 1.0);
+    try {
+        ws.profile = parseProfileLaw(n.getString("profile", coherent ? "log" : "power"), n.keyPath() + ".profile");
+    } catch (const InputError& e) {
+        n.at("profile").fail(e.reason());
+    }
+    ws.roughnessM = n.getDoubleIn("roughness_length_m", 0.01, 1e-5, 10.0);
+    if (ws.roughnessM >= ws.referenceHeightM)
+        n.at("roughness_length_m").fail("the roughness length must be below reference_height_m");
+    if (n.has("shear_exponent") && ws.profile == ProfileLaw::Log)
+        n.at("shear_exponent").fail("'shear_exponent' applies to profile: power");
+    if (coherent && n.has("shear_fluctuations"))
+        n.at("shear_fluctuations").fail("'shear_fluctuations' applies to field: series (the coherent field generates "
+                                        "the fluctuations at each height)");
+    ws.shearFluctuations = n.getBool("shear_fluctuations", true);
+    if (!coherent)
+        for (const char* k : {"coherence_decay", "coherence_scale_m", "grid_spacing_m", "grid_width_m", "grid_bottom_m",
+                              "grid_top_m"})
+            if (n.has(k)) n.at(k).fail(std::string("'") + k + "' applies to field: coherent");
+    LengthScaleLaw lengthLaw = coherent ? LengthScaleLaw::En1991 : LengthScaleLaw::Iec;
+    if (n.has("length_scale_law")) {
+        try {
+            lengthLaw = parseLengthScaleLaw(n.getString("length_scale_law"), n.keyPath() + ".length_scale_law");
+        } catch (const InputError& e) {
+            n.at("length_scale_law").fail(e.reason());
+        }
+    }
     ws.frozenTurbulence = n.getBool("frozen_turbulence", true);
     ws.rampS = n.getDoubleIn("ramp_s", 5.0, 0.0, 1e4);
     wc.aero.airDensity = n.getDoubleIn("air_density_kg_m3", 0.74, 0.01, 2.0);
@@ -48,6 +82,8 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
     const std::string source = n.getString("source");
     WindSeries series;
     std::ostringstream desc;
+    if (coherent && source != "synthetic")
+        n.at("field").fail("field: coherent needs source: synthetic (a measured block is one point in space)");
     if (source == "synthetic") {
         for (const char* k : {"files", "columns", "block", "class_ms", "block_s", "speed_scale"})
             if (n.has(k)) n.at(k).fail(std::string("'") + k + "' applies to source: file");
@@ -62,12 +98,60 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
         if (n.has("turbulence_intensity")) o.turbulenceIntensity = n.getDoubleIn("turbulence_intensity", 0.0, 1.0);
         if (n.has("length_scale_m")) o.lengthScaleM = n.getDoubleIn("length_scale_m", 1e-3, kInf);
         o.heightM = ws.referenceHeightM;
+        o.roughnessM = ws.roughnessM;
+        o.lengthLaw = lengthLaw;
         o.seed = seed;
+        if (coherent) {
+            CoherentOptions co;
+            co.synth = o;
+            co.profile = ws.profile;
+            co.shearExponent = ws.shearExponent;
+            if (n.has("coherence_decay")) {
+                const YamlNode d = n.at("coherence_decay");
+                std::vector<double> v;
+                if (d.isScalar()) v.assign(3, d.asDouble());
+                else v = d.asDoubleList();
+                if (v.size() != 3) d.fail("coherence_decay is one number or a list of three (u, v, w)");
+                for (int c = 0; c < 3; ++c) {
+                    if (!std::isfinite(v[c]) || v[c] <= 0 || v[c] > 1000)
+                        d.fail("each coherence decay must be positive and at most 1000");
+                    co.coherence.decay[c] = v[c];
+                }
+            }
+            co.coherence.scaleM = n.getDoubleIn("coherence_scale_m", 0.0, 1e-3, 1e6);
+            CoherentWindSettings cs;
+            cs.fromAzimuth = ws.fromAzimuth;
+            cs.groundZ = ws.groundZ;
+            cs.frozenTurbulence = ws.frozenTurbulence;
+            cs.rampS = ws.rampS;
+            cs.spacingM = n.getDoubleIn("grid_spacing_m", cs.spacingM, 0.1, 1000.0);
+            cs.widthM = n.getDoubleIn("grid_width_m", cs.widthM, 0.1, 1e4);
+            cs.bottomM = n.getDoubleIn("grid_bottom_m", cs.bottomM, 1e-3, 1e4);
+            cs.topM = n.getDoubleIn("grid_top_m", cs.topM, 1e-3, 1e4);
+            if (cs.bottomM <= ws.roughnessM) n.at("grid_bottom_m").fail("must be above the roughness length");
+            if (cs.topM <= cs.bottomM) n.at("grid_top_m").fail("must be above grid_bottom_m");
+            if (n.has("grid_spacing_m")) {
+                const double cells = std::ceil(cs.widthM / cs.spacingM + 1) * std::ceil((cs.topM - cs.bottomM) / cs.spacingM + 1);
+                if (cells > 2000) n.at("grid_spacing_m").fail("the grid would have more than 2000 nodes");
+            }
+            auto field = std::make_shared<CoherentWind>(co, cs);
+            const SimTK::Vec3 ref(0, 0, ws.groundZ + ws.referenceHeightM);
+            wc.rmsSpeedMs = field->calcRmsHorizontalSpeed(ref);
+            wc.meanSpeedMs = field->meanSpeedRef();
+            wc.meanDirection = field->meanDirection();
+            desc << "coherent synthetic " << spectrumName(o.kind) << " wind field (" << field->gridColumns() << " x "
+                 << field->gridRows() << " nodes every " << cs.spacingM << " m), RMS " << o.speedMs << " m/s at "
+                 << ws.referenceHeightM << " m, seed " << seed << ", angle of attack "
+                 << units::radToDeg(wc.angleOfAttackRad) << " deg";
+            wc.description = desc.str();
+            wc.field = field;
+            return wc;
+        }
         SynthResult r = synthesizeWind(o);
         series = std::move(r.series);
         desc << "synthetic " << spectrumName(o.kind) << " wind, RMS " << o.speedMs << " m/s, seed " << seed;
     } else if (source == "file") {
-        for (const char* k : {"speed_ms", "spectrum", "turbulence_intensity", "length_scale_m"})
+        for (const char* k : {"speed_ms", "spectrum", "turbulence_intensity", "length_scale_m", "length_scale_law"})
             if (n.has(k)) n.at(k).fail(std::string("'") + k + "' applies to source: synthetic");
         const YamlNode files = n.at("files");
         std::vector<std::string> paths;
@@ -138,6 +222,7 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
     wc.rmsSpeedMs = rmsHorizontal(series);
     auto field = std::make_shared<SeriesWind>(std::move(series), ws);
     wc.meanSpeedMs = field->meanSpeed();
+    wc.meanDirection = field->meanDirection();
     desc << ", angle of attack " << units::radToDeg(wc.angleOfAttackRad) << " deg";
     wc.description = desc.str();
     wc.field = field;

@@ -12,10 +12,12 @@
 namespace boresight::wind {
 
 struct WindCase {
-    std::shared_ptr<const SeriesWind> field;
+    /// SeriesWind (field: series, the default) or CoherentWind (field: coherent).
+    std::shared_ptr<const WindField> field;
+    SimTK::Vec3 meanDirection{1, 0, 0};  // unit, site frame, where the mean wind moves
     AeroSettings aero;
     std::string description;        // for logs and summaries
-    double meanSpeedMs = 0;         // at the reference height
+    double meanSpeedMs = 0;         // mean horizontal speed at the reference height
     double rmsSpeedMs = 0;          // RMS horizontal speed of the series (the class quantity)
     double angleOfAttackRad = 0;
 };

@@ -8,6 +8,10 @@ namespace boresight::wind {
 
 SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
     : series_(std::move(series)), s_(settings) {
+    profile_.law = s_.profile;
+    profile_.shearExponent = s_.shearExponent;
+    profile_.roughnessM = s_.roughnessM;
+    profile_.referenceHeightM = s_.referenceHeightM;
     if (series_.size() < 2) throw RunError("wind series has fewer than two samples");
     double su = 0, sv = 0, sw = 0;
     std::size_t n = 0;
@@ -42,15 +46,18 @@ SimTK::Vec3 SeriesWind::velocity(const SimTK::Vec3& p, double t) const {
     if (s_.frozenTurbulence && meanSpeed_ > 0.1) delay = (~p * meanDir_) / meanSpeed_;
     const double tEnd = series_.t.back();
     const double ts = std::min(tEnd, std::max(0.0, t - delay));
-    const double z = std::max(1.0, p[2] - s_.groundZ);
-    return at(ts, std::pow(z / s_.referenceHeightM, s_.shearExponent), t);
+    return at(ts, calcShear(p), t);
 }
+
+double SeriesWind::calcShear(const SimTK::Vec3& p) const { return calcProfileFactor(profile_, p[2] - s_.groundZ); }
 
 SimTK::Vec3 SeriesWind::at(double ts, double shear, double t) const {
     const Eigen::Vector3d w = calcWindAt(series_, ts);
     const double c = cosRotation_, s = sinRotation_;
     SimTK::Vec3 v(c * w(0) - s * w(1), s * w(0) + c * w(1), w(2));
-    double scale = shear;
+    double scale = 1;
+    if (s_.shearFluctuations) scale = shear;
+    else v += (shear - 1) * (meanSpeed_ * meanDir_ + SimTK::Vec3(0, 0, meanVertical_));
     if (s_.rampS > 0 && t < s_.rampS) {
         const double x = std::max(0.0, t / s_.rampS);
         scale *= x * x * (3 - 2 * x);
@@ -85,8 +92,7 @@ public:
             double delay = 0;
             if (w.s_.frozenTurbulence && w.meanSpeed_ > 0.1) delay = (~p * w.meanDir_) / w.meanSpeed_;
             delay_.push_back(delay);
-            const double z = std::max(1.0, p[2] - w.s_.groundZ);
-            shear_.push_back(std::pow(z / w.s_.referenceHeightM, w.s_.shearExponent));
+            shear_.push_back(w.calcShear(p));
         }
     }
     void sample(double t, SimTK::Vec3* out) const override {
@@ -105,8 +111,7 @@ std::unique_ptr<WindSampler> SeriesWind::makeSampler(std::vector<SimTK::Vec3> po
 }
 
 SimTK::Vec3 SeriesWind::meanVelocity(const SimTK::Vec3& p) const {
-    const double z = std::max(1.0, p[2] - s_.groundZ);
-    const double scale = std::pow(z / s_.referenceHeightM, s_.shearExponent);
+    const double scale = calcShear(p);
     return scale * (meanSpeed_ * meanDir_ + SimTK::Vec3(0, 0, meanVertical_));
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "wind/wind_series.hpp"
+#include "wind/wind_synth.hpp"
 
 namespace boresight::wind {
 
@@ -52,6 +53,13 @@ struct SeriesWindSettings {
     double referenceHeightM = 10;   // height of the series above the ground, m
     double groundZ = 0;             // site z of the ground, m
     double shearExponent = 0.15;    // power law U(z) = U_ref (z / z_ref)^alpha
+    ProfileLaw profile = ProfileLaw::Power;  // or the log law ln(z / z0) / ln(z_ref / z0)
+    double roughnessM = 0.01;       // z0 of the log law, m
+    /// true (historical): the profile factor multiplies the whole vector,
+    /// fluctuations included; false: it scales the mean only (the
+    /// fluctuations keep the series' amplitude at every height, as
+    /// sigma_u is constant with height in EN 1991-1-4 (4.4)).
+    bool shearFluctuations = true;
     bool frozenTurbulence = true;   // gusts travel downwind at the mean speed
     double rampS = 5;               // the wind is faded in over this time (smoothstep), s
 };
@@ -79,6 +87,8 @@ private:
     class Sampler;
     /// The rotated, sheared, faded-in series value at series time ts.
     SimTK::Vec3 at(double ts, double shear, double t) const;
+    double calcShear(const SimTK::Vec3& p_G) const;
+    ProfileSettings profile_;
     WindSeries series_;
     SeriesWindSettings s_;
     double rotation_ = 0;     // applied to the horizontal components

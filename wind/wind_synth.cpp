@@ -14,8 +14,7 @@
 namespace boresight::wind {
 namespace {
 
-constexpr double kZ0 = 0.01;           // m, roughness length for the default intensity (EN 1991-1-4 cat. I)
-constexpr double kZMin = 1.0;          // m, EN 1991-1-4 z_min for cat. I
+constexpr double kZMin = 1.0;          // m, EN 1991-1-4 z_min for cat. 0 and I
 constexpr double kDavenportL = 1200;   // m, Davenport (1961)
 constexpr std::size_t kMaxSamples = 10'000'000;  // 5.8 days at 20 Hz
 
@@ -59,6 +58,38 @@ std::size_t nextSmooth(std::size_t n) {
 
 }  // namespace
 
+LengthScaleLaw parseLengthScaleLaw(const std::string& text, const std::string& where) {
+    const std::string t = lower(text);
+    if (t == "iec") return LengthScaleLaw::Iec;
+    if (t == "en1991" || t == "en-1991" || t == "en") return LengthScaleLaw::En1991;
+    throw InputError("", where, "unknown length-scale law '" + text + "' (use iec or en1991)");
+}
+
+std::string lengthScaleLawName(LengthScaleLaw law) { return law == LengthScaleLaw::Iec ? "iec" : "en1991"; }
+
+ProfileLaw parseProfileLaw(const std::string& text, const std::string& where) {
+    const std::string t = lower(text);
+    if (t == "power") return ProfileLaw::Power;
+    if (t == "log") return ProfileLaw::Log;
+    throw InputError("", where, "unknown profile '" + text + "' (use power or log)");
+}
+
+double calcMinimumHeight(double z0) { return std::max(kZMin, 10.0 * z0); }
+
+double calcLengthScale(LengthScaleLaw law, double z, double z0) {
+    if (law == LengthScaleLaw::Iec) return 8.1 * 0.7 * std::min(z, 60.0);
+    const double a = 0.67 + 0.05 * std::log(z0);
+    return 300.0 * std::pow(std::min(std::max(z, calcMinimumHeight(z0)), 200.0) / 200.0, a);
+}
+
+double calcDefaultIntensity(double z, double z0) { return 1.0 / std::log(std::max(z, calcMinimumHeight(z0)) / z0); }
+
+double calcProfileFactor(const ProfileSettings& p, double z) {
+    if (p.law == ProfileLaw::Power) return std::pow(std::max(1.0, z) / p.referenceHeightM, p.shearExponent);
+    const double zmin = calcMinimumHeight(p.roughnessM);
+    return std::log(std::max(z, zmin) / p.roughnessM) / std::log(std::max(p.referenceHeightM, zmin) / p.roughnessM);
+}
+
 SpectrumKind parseSpectrumKind(const std::string& text, const std::string& where) {
     std::string t = lower(text);
     if (t == "kaimal") return SpectrumKind::Kaimal;
@@ -93,15 +124,17 @@ SpectrumModel resolveSpectrumModel(const SynthOptions& o) {
     SpectrumModel m;
     m.kind = o.kind;
     m.heightM = o.heightM;
-    const double zEff = std::max(o.heightM, kZMin);
-    if (o.heightM <= kZ0) throw InputError("", "--height", "height must be above the roughness length 0.01 m");
-    const double I = o.turbulenceIntensity ? *o.turbulenceIntensity : 1.0 / std::log(zEff / kZ0);
+    if (!std::isfinite(o.roughnessM) || o.roughnessM <= 0 || o.roughnessM > 10)
+        throw InputError("", "--roughness", "roughness length must be positive and at most 10 m");
+    if (o.heightM <= o.roughnessM)
+        throw InputError("", "--height", "height must be above the roughness length " + std::to_string(o.roughnessM) + " m");
+    const double I = o.turbulenceIntensity ? *o.turbulenceIntensity : calcDefaultIntensity(o.heightM, o.roughnessM);
     if (!std::isfinite(I) || I < 0 || I > 1)
         throw InputError("", "--turbulence-intensity", "must be between 0 and 1 (sigma_u / mean speed)");
     m.turbulenceIntensity = I;
     if (o.lengthScaleM) positive(*o.lengthScaleM, "--length-scale", "length scale");
-    const double lambda1 = 0.7 * std::min(o.heightM, 60.0);      // IEC 61400-1 Ed.3 turbulence scale parameter
-    const double xLuDefault = 8.1 * lambda1;                      // Kaimal along-wind integral scale
+    // IEC 61400-1 Ed.3: 8.1 x the turbulence scale parameter 0.7 min(z, 60 m); or EN 1991-1-4 (B.1).
+    const double xLuDefault = calcLengthScale(o.lengthLaw, o.heightM, o.roughnessM);
     // sigma ratios (v/u, w/u).
     double rv = 0.8, rw = 0.5;  // IEC 61400-1 Ed.3 Table B.1 (Kaimal)
     switch (o.kind) {

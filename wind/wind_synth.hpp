@@ -21,6 +21,35 @@ namespace boresight::wind {
 
 enum class SpectrumKind { Kaimal, VonKarman, Davenport };
 
+/// Default law of the along-wind integral length scale with height
+/// (docs/wind-data.md, 6.4): Iec = IEC 61400-1 Ed. 3, xLu = 8.1 * 0.7 *
+/// min(z, 60 m) (the historical default); En1991 = EN 1991-1-4 Annex B (B.1),
+/// L(z) = 300 m (max(z, z_min) / 200 m)^a, a = 0.67 + 0.05 ln(z0 / 1 m), z <= 200 m.
+enum class LengthScaleLaw { Iec, En1991 };
+LengthScaleLaw parseLengthScaleLaw(const std::string& text, const std::string& where);
+std::string lengthScaleLawName(LengthScaleLaw law);
+
+/// EN 1991-1-4 minimum height z_min for a roughness length z0 (m): max(1 m,
+/// 10 z0) (Table 4.1 tabulates 1, 1, 2, 5, 10 m for z0 = 0.003, 0.01, 0.05,
+/// 0.3, 1 m; the rule gives 1, 1, 1, 3, 10 m and is continuous in z0).
+double calcMinimumHeight(double roughnessM);
+/// The integral length scale of the law at height z (m) for roughness z0.
+double calcLengthScale(LengthScaleLaw law, double heightM, double roughnessM);
+/// Default sigma_u / U at height z: EN 1991-1-4 (4.7) with k_I = c_0 = 1,
+/// 1 / ln(max(z, z_min) / z0).
+double calcDefaultIntensity(double heightM, double roughnessM);
+
+/// Mean-speed profile U(z) / U(z_ref) (docs/wind-loads.md, "Wind field").
+enum class ProfileLaw { Power, Log };
+ProfileLaw parseProfileLaw(const std::string& text, const std::string& where);
+struct ProfileSettings {
+    ProfileLaw law = ProfileLaw::Power;
+    double shearExponent = 0.15;    ///< power law (z / z_ref)^alpha; heights below 1 m count as 1 m
+    double roughnessM = 0.01;       ///< log law ln(z / z0) / ln(z_ref / z0); heights below z_min count as z_min
+    double referenceHeightM = 10;   ///< z_ref, m
+};
+double calcProfileFactor(const ProfileSettings& profile, double heightM);
+
 /// "kaimal", "vonkarman", "davenport" (case-insensitive; "von-karman" and
 /// "von_karman" too); throws InputError("", where, ...) otherwise.
 SpectrumKind parseSpectrumKind(const std::string& text, const std::string& where = "--spectrum");
@@ -37,6 +66,8 @@ struct SynthOptions {
     /// length L_D; m, > 0; unset: 8.1 * 0.7 * min(z, 60 m) (Davenport 1200 m)
     std::optional<double> lengthScaleM;
     double heightM = 10;          ///< height above ground z, m (sets the defaults)
+    double roughnessM = 0.01;     ///< z0 of the default intensity and of the En1991 length scale, m, > 0
+    LengthScaleLaw lengthLaw = LengthScaleLaw::Iec;  ///< default length scale with height
     double directionRad = units::degToRad(270.0);  ///< mean wind from (meteorological), rad
     std::uint64_t seed = 1;       ///< std::mt19937_64 seed
 };

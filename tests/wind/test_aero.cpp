@@ -181,7 +181,7 @@ TEST(WindCase, MeasuredBlockOfTheShippedFilesByClass) {
     EXPECT_LT(wc.rmsSpeedMs, 3.0);
     // The mean wind comes from azimuth 0.3 + 90 deg: it moves towards the opposite direction.
     const double from = 0.3 + M_PI / 2;
-    EXPECT_NEAR(~wc.field->meanDirection() * SimTK::Vec3(-std::cos(from), -std::sin(from), 0), 1.0, 1e-12);
+    EXPECT_NEAR(~wc.meanDirection * SimTK::Vec3(-std::cos(from), -std::sin(from), 0), 1.0, 1e-12);
     YamlNode bad = YamlNode::loadString("wind:\n  source: file\n  files: [" +
                                             testing::sourcePath("data/wind/TOA5_6843.ts_Above_2012_06_07_1245.dat") +
                                             "]\n  block_s: 300\n  class_ms: 9\n",

@@ -1,0 +1,287 @@
+#include "wind/coherent_field.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <unsupported/Eigen/FFT>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <random>
+
+#include "src/common/error.hpp"
+#include "src/common/units.hpp"
+
+namespace boresight::wind {
+namespace {
+
+// Above the frequency where even the closest pair has a coherence below this,
+// the components are generated independently (no Cholesky): e^-27.6 = 1e-12.
+constexpr double kNegligibleCoherenceExponent = 27.6;
+constexpr double kCoincidentM = 1e-6;  // points closer than this are the same point
+
+std::size_t nextSmooth(std::size_t n) {
+    for (std::size_t m = n;; ++m) {
+        std::size_t r = m;
+        for (std::size_t p : {2, 3, 5})
+            while (r % p == 0) r /= p;
+        if (r == 1) return m;
+    }
+}
+
+}  // namespace
+
+void checkCoherentOptions(const CoherentOptions& o) {
+    static const char* names[3] = {"u", "v", "w"};
+    for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(o.coherence.decay[c]) || o.coherence.decay[c] <= 0)
+            throw InputError("", "--coherence-decay",
+                             std::string("the coherence decay of ") + names[c] +
+                                 " must be a positive number (0 would make the points fully coherent)");
+    if (!std::isfinite(o.coherence.scaleM) || o.coherence.scaleM < 0)
+        throw InputError("", "--coherence-scale", "the coherence scale must be positive (0: the IEC default)");
+    if (o.profile == ProfileLaw::Power && (!std::isfinite(o.shearExponent) || o.shearExponent < 0 || o.shearExponent > 1))
+        throw InputError("", "--shear-exponent", "must be between 0 and 1");
+    resolveSpectrumModel(o.synth);
+}
+
+ProfileSettings calcProfileSettings(const CoherentOptions& o) {
+    ProfileSettings p;
+    p.law = o.profile;
+    p.shearExponent = o.shearExponent;
+    p.roughnessM = o.synth.roughnessM;
+    p.referenceHeightM = o.synth.heightM;
+    return p;
+}
+
+SpectrumModel resolveModelAtHeight(const CoherentOptions& o, double z) {
+    SpectrumModel m = resolveSpectrumModel(o.synth);  // at the reference height
+    const double zRef = o.synth.heightM;
+    const double ratio = calcLengthScale(o.synth.lengthLaw, z, o.synth.roughnessM) /
+                         calcLengthScale(o.synth.lengthLaw, zRef, o.synth.roughnessM);
+    m.meanSpeedMs *= calcProfileFactor(calcProfileSettings(o), z);
+    m.heightM = z;
+    if (m.meanSpeedMs > 0) m.turbulenceIntensity = m.sigma[0] / m.meanSpeedMs;
+    for (int c = 0; c < 3; ++c)
+        if (!(m.kind == SpectrumKind::Davenport && c == 0)) m.lengthM[c] *= ratio;
+    return m;
+}
+
+double calcCoherenceScale(const CoherentOptions& o) {
+    return o.coherence.scaleM > 0 ? o.coherence.scaleM : 8.1 * 0.7 * std::min(o.synth.heightM, 60.0);
+}
+
+double calcTargetCoherence(const CoherentOptions& o, double uRef, int c, double r, double f) {
+    const double a = f * r / uRef, b = 0.12 * r / calcCoherenceScale(o);
+    return std::exp(-o.coherence.decay[c] * std::sqrt(a * a + b * b));
+}
+
+CoherentSeries synthesizeCoherent(const CoherentOptions& o, const std::vector<std::array<double, 2>>& points) {
+    checkCoherentOptions(o);
+    if (points.empty()) throw InputError("", "points", "no points to generate the wind at");
+    const std::size_t P = points.size();
+    CoherentSeries r;
+    r.points = points;
+    r.rateHz = o.synth.rateHz;
+    const std::size_t N = static_cast<std::size_t>(std::llround(o.synth.durationS * o.synth.rateHz));
+    const std::size_t M = nextSmooth(N);
+    r.samples = N;
+    r.fftLength = M;
+    r.meanSpeedRefMs = resolveSpectrumModel(o.synth).meanSpeedMs;
+    const double uRef = r.meanSpeedRefMs;
+    const double z0 = o.synth.roughnessM;
+    for (const auto& p : points) {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+            throw InputError("", "points", "a point has a non-finite coordinate");
+        if (p[1] <= z0)
+            throw InputError("", "points", "a point at height " + std::to_string(p[1]) +
+                                               " m is not above the roughness length");
+        r.models.push_back(resolveModelAtHeight(o, p[1]));
+    }
+    Eigen::MatrixXd dist(P, P);
+    double rMin = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < P; ++i)
+        for (std::size_t j = 0; j < P; ++j) {
+            dist(i, j) = std::hypot(points[i][0] - points[j][0], points[i][1] - points[j][1]);
+            if (i != j) {
+                if (dist(i, j) < kCoincidentM)
+                    throw InputError("", "points", "points " + std::to_string(i) + " and " + std::to_string(j) +
+                                                       " coincide in the plane normal to the wind");
+                rMin = std::min(rMin, dist(i, j));
+            }
+        }
+    const double df = o.synth.rateHz / double(M);
+    const std::size_t kmax = (M - 1) / 2;
+    std::mt19937_64 gen(o.synth.seed);
+    Eigen::FFT<double> fft;
+    fft.SetFlag(Eigen::FFT<double>::Unscaled);
+    std::vector<std::complex<double>> spec(P * M), out(M);
+    Eigen::MatrixXd S(P, P);
+    Eigen::VectorXd sqrtS(P), cosPhi(P), sinPhi(P), re(P), im(P);
+    Eigen::LLT<Eigen::MatrixXd> llt(P);
+    for (int c = 0; c < 3; ++c) {
+        const double a = o.coherence.decay[c];
+        r.independentAboveHz[c] = P > 1 ? kNegligibleCoherenceExponent * uRef / (a * rMin) : 0.0;
+        std::fill(spec.begin(), spec.end(), std::complex<double>(0, 0));
+        for (std::size_t k = 1; k <= kmax; ++k) {
+            const double f = double(k) * df;
+            for (std::size_t i = 0; i < P; ++i) {
+                sqrtS(i) = std::sqrt(calcModelPsd(r.models[i], c, f));
+                const double phase = double(gen() >> 11) * 0x1.0p-53 * 2.0 * units::kPi;
+                cosPhi(i) = std::cos(phase);
+                sinPhi(i) = std::sin(phase);
+            }
+            // x_i(t) = sum_k sum_j H_ij(f_k) sqrt(2 df) cos(2 pi f_k t + phi_jk), H H^T = S(f_k).
+            const double amp = 0.5 * std::sqrt(2.0 * df);
+            if (P == 1 || f > r.independentAboveHz[c]) {
+                re = sqrtS.cwiseProduct(cosPhi);
+                im = sqrtS.cwiseProduct(sinPhi);
+            } else {
+                for (std::size_t j = 0; j < P; ++j)
+                    for (std::size_t i = j; i < P; ++i)
+                        S(i, j) = sqrtS(i) * sqrtS(j) * (i == j ? 1.0 : calcTargetCoherence(o, uRef, c, dist(i, j), f));
+                llt.compute(S);
+                if (llt.info() == Eigen::Success) {
+                    re.noalias() = llt.matrixL() * cosPhi;
+                    im.noalias() = llt.matrixL() * sinPhi;
+                } else {
+                    // Numerically semi-definite (points nearly coherent): a pivoted LDL^T, D clamped at 0.
+                    S.triangularView<Eigen::StrictlyUpper>() = S.transpose().triangularView<Eigen::StrictlyUpper>();
+                    Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
+                    Eigen::VectorXd d = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
+                    Eigen::MatrixXd H = ldlt.transpositionsP().transpose() * (Eigen::MatrixXd(ldlt.matrixL()) * d.asDiagonal());
+                    re.noalias() = H * cosPhi;
+                    im.noalias() = H * sinPhi;
+                }
+            }
+            for (std::size_t i = 0; i < P; ++i) {
+                spec[i * M + k] = std::complex<double>(amp * re(i), amp * im(i));
+                spec[i * M + M - k] = std::conj(spec[i * M + k]);
+            }
+        }
+        r.values[c].resize(P * N);
+        for (std::size_t i = 0; i < P; ++i) {
+            fft.inv(out.data(), spec.data() + i * M, static_cast<Eigen::Index>(M));
+            for (std::size_t n = 0; n < N; ++n) r.values[c][i * N + n] = out[n].real();
+        }
+    }
+    return r;
+}
+
+// ---------------------------------------------------------------------------
+
+namespace {
+std::vector<double> gridAxis(double lo, double hi, double step) {
+    const std::size_t n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil((hi - lo) / step - 1e-9)) + 1);
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = i + 1 == n ? hi : lo + double(i) * step;
+    return v;
+}
+void locateOnAxis(const std::vector<double>& axis, double x, std::size_t& i, double& frac) {
+    x = std::min(axis.back(), std::max(axis.front(), x));
+    const auto it = std::upper_bound(axis.begin(), axis.end(), x);
+    i = std::min<std::size_t>(axis.size() - 2, it == axis.begin() ? 0 : std::size_t(it - axis.begin()) - 1);
+    frac = (x - axis[i]) / (axis[i + 1] - axis[i]);
+    frac = std::min(1.0, std::max(0.0, frac));
+}
+}  // namespace
+
+CoherentWind::CoherentWind(const CoherentOptions& options, const CoherentWindSettings& settings)
+    : o_(options), s_(settings), profile_(calcProfileSettings(options)) {
+    auto bad = [](const char* key, const std::string& why) { throw InputError("", key, why); };
+    if (!std::isfinite(s_.spacingM) || s_.spacingM <= 0) bad("grid_spacing_m", "must be positive");
+    if (!std::isfinite(s_.widthM) || s_.widthM <= 0) bad("grid_width_m", "must be positive");
+    if (!std::isfinite(s_.bottomM) || s_.bottomM <= o_.synth.roughnessM)
+        bad("grid_bottom_m", "must be above the roughness length");
+    if (!std::isfinite(s_.topM) || s_.topM <= s_.bottomM) bad("grid_top_m", "must be above grid_bottom_m");
+    ys_ = gridAxis(-0.5 * s_.widthM, 0.5 * s_.widthM, s_.spacingM);
+    zs_ = gridAxis(s_.bottomM, s_.topM, s_.spacingM);
+    ny_ = ys_.size();
+    nz_ = zs_.size();
+    if (ny_ * nz_ > 2000) bad("grid_spacing_m", "the grid would have " + std::to_string(ny_ * nz_) +
+                                                   " nodes, more than 2000: choose a coarser spacing");
+    std::vector<std::array<double, 2>> nodes;
+    for (std::size_t iz = 0; iz < nz_; ++iz)
+        for (std::size_t iy = 0; iy < ny_; ++iy) nodes.push_back({ys_[iy], zs_[iz]});
+    series_ = synthesizeCoherent(o_, nodes);
+    const double target = s_.fromAzimuth + units::kPi;
+    along_ = SimTK::Vec3(std::cos(target), std::sin(target), 0);
+    lateral_ = SimTK::Vec3(-along_[1], along_[0], 0);
+}
+
+CoherentWind::Where CoherentWind::locate(const SimTK::Vec3& p) const {
+    Where w;
+    const double x = ~p * along_, y = ~p * lateral_, z = p[2] - s_.groundZ;
+    if (s_.frozenTurbulence && series_.meanSpeedRefMs > 0.1) w.delayS = x / series_.meanSpeedRefMs;
+    w.meanMs = series_.meanSpeedRefMs * calcProfileFactor(profile_, z);
+    locateOnAxis(ys_, y, w.iy, w.fy);
+    locateOnAxis(zs_, z, w.iz, w.fz);
+    return w;
+}
+
+SimTK::Vec3 CoherentWind::at(const Where& w, double t) const {
+    const std::size_t N = series_.samples;
+    double ts = (t - w.delayS) * series_.rateHz;
+    ts = std::min(double(N - 1), std::max(0.0, ts));
+    std::size_t n = std::min<std::size_t>(N - 2, static_cast<std::size_t>(ts));
+    const double ft = ts - double(n);
+    const std::size_t i00 = w.iz * ny_ + w.iy, i01 = i00 + 1, i10 = i00 + ny_, i11 = i10 + 1;
+    const double c00 = (1 - w.fy) * (1 - w.fz), c01 = w.fy * (1 - w.fz), c10 = (1 - w.fy) * w.fz, c11 = w.fy * w.fz;
+    double q[3];
+    for (int c = 0; c < 3; ++c) {
+        const double* v = series_.values[c].data();
+        auto node = [&](std::size_t i) { return (1 - ft) * v[i * N + n] + ft * v[i * N + n + 1]; };
+        q[c] = c00 * node(i00) + c01 * node(i01) + c10 * node(i10) + c11 * node(i11);
+    }
+    SimTK::Vec3 vel = (w.meanMs + q[0]) * along_ + q[1] * lateral_ + SimTK::Vec3(0, 0, q[2]);
+    if (s_.rampS > 0 && t < s_.rampS) {
+        const double x = std::max(0.0, t / s_.rampS);
+        vel *= x * x * (3 - 2 * x);
+    }
+    return vel;
+}
+
+double CoherentWind::calcRmsHorizontalSpeed(const SimTK::Vec3& p) const {
+    Where w = locate(p);
+    w.delayS = 0;
+    double acc = 0;
+    const std::size_t N = series_.samples;
+    for (std::size_t n = 0; n < N; ++n) {
+        double q[3];
+        for (int c = 0; c < 3; ++c) {
+            const double* v = series_.values[c].data();
+            const std::size_t i00 = w.iz * ny_ + w.iy;
+            q[c] = (1 - w.fy) * (1 - w.fz) * v[i00 * N + n] + w.fy * (1 - w.fz) * v[(i00 + 1) * N + n] +
+                   (1 - w.fy) * w.fz * v[(i00 + ny_) * N + n] + w.fy * w.fz * v[(i00 + ny_ + 1) * N + n];
+        }
+        const double a = w.meanMs + q[0];
+        acc += a * a + q[1] * q[1];
+    }
+    return std::sqrt(acc / double(N));
+}
+
+SimTK::Vec3 CoherentWind::velocity(const SimTK::Vec3& p, double t) const { return at(locate(p), t); }
+
+SimTK::Vec3 CoherentWind::meanVelocity(const SimTK::Vec3& p) const {
+    return series_.meanSpeedRefMs * calcProfileFactor(profile_, p[2] - s_.groundZ) * along_;
+}
+
+class CoherentWind::Sampler : public WindSampler {
+public:
+    Sampler(const CoherentWind& w, const std::vector<SimTK::Vec3>& points) : w_(w) {
+        for (const SimTK::Vec3& p : points) where_.push_back(w.locate(p));
+    }
+    void sample(double t, SimTK::Vec3* out) const override {
+        for (std::size_t i = 0; i < where_.size(); ++i) out[i] = w_.at(where_[i], t);
+    }
+
+private:
+    const CoherentWind& w_;
+    std::vector<Where> where_;
+};
+
+std::unique_ptr<WindSampler> CoherentWind::makeSampler(std::vector<SimTK::Vec3> points) const {
+    return std::make_unique<Sampler>(*this, points);
+}
+
+}  // namespace boresight::wind
