@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
@@ -76,9 +78,13 @@ double calcTargetCoherence(const CoherentOptions& o, double uRef, int c, double 
     return std::exp(-o.coherence.decay[c] * std::sqrt(a * a + b * b));
 }
 
-CoherentSeries synthesizeCoherent(const CoherentOptions& o, const std::vector<std::array<double, 2>>& points) {
+CoherentSeries synthesizeCoherentOutputs(const CoherentOptions& o, const std::vector<std::array<double, 2>>& points,
+                                         const std::vector<CoherentOutput>& outputs) {
     checkCoherentOptions(o);
     if (points.empty()) throw InputError("", "points", "no points to generate the wind at");
+    for (const CoherentOutput& q : outputs)
+        if (q.node >= points.size() || !std::isfinite(q.delayS))
+            throw InputError("", "points", "an output refers to no generation point or has a non-finite delay");
     const std::size_t P = points.size();
     CoherentSeries r;
     r.points = points;
@@ -159,13 +165,187 @@ CoherentSeries synthesizeCoherent(const CoherentOptions& o, const std::vector<st
                 spec[i * M + M - k] = std::conj(spec[i * M + k]);
             }
         }
-        r.values[c].resize(P * N);
-        for (std::size_t i = 0; i < P; ++i) {
-            fft.inv(out.data(), spec.data() + i * M, static_cast<Eigen::Index>(M));
-            for (std::size_t n = 0; n < N; ++n) r.values[c][i * N + n] = out[n].real();
+        const std::size_t Q = outputs.empty() ? P : outputs.size();
+        r.values[c].resize(Q * N);
+        std::vector<std::complex<double>> shifted(M);
+        for (std::size_t q = 0; q < Q; ++q) {
+            const std::size_t i = outputs.empty() ? q : outputs[q].node;
+            const std::complex<double>* src = spec.data() + i * M;
+            const double delay = outputs.empty() ? 0.0 : outputs[q].delayS;
+            if (delay != 0.0) {
+                // x(t - delay): each frequency turned by e^{-i 2 pi f delay} (exact, circular in the period M / rate).
+                shifted.assign(M, std::complex<double>(0, 0));
+                for (std::size_t k = 1; k <= kmax; ++k) {
+                    shifted[k] = src[k] * std::polar(1.0, -2.0 * units::kPi * double(k) * df * delay);
+                    shifted[M - k] = std::conj(shifted[k]);
+                }
+                src = shifted.data();
+            }
+            fft.inv(out.data(), src, static_cast<Eigen::Index>(M));
+            for (std::size_t n = 0; n < N; ++n) r.values[c][q * N + n] = out[n].real();
         }
     }
     return r;
+}
+
+CoherentSeries synthesizeCoherent(const CoherentOptions& o, const std::vector<std::array<double, 2>>& points) {
+    return synthesizeCoherentOutputs(o, points, {});
+}
+
+std::vector<SimTK::Vec3> readPointsFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "", "cannot open the points file");
+    std::string line;
+    std::size_t lineNo = 0;
+    bool header = false;
+    std::vector<SimTK::Vec3> pts;
+    auto trim = [](std::string t) {
+        const auto a = t.find_first_not_of(" \t\r"), b = t.find_last_not_of(" \t\r");
+        return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        const std::string where = "line " + std::to_string(lineNo);
+        std::vector<std::string> fields;
+        std::stringstream ss(t);
+        std::string f;
+        while (std::getline(ss, f, ',')) fields.push_back(trim(f));
+        if (!t.empty() && t.back() == ',') fields.push_back("");
+        if (!header) {
+            if (fields.size() != 3 || fields[0] != "x" || fields[1] != "y" || fields[2] != "z")
+                throw InputError(path, where, "the first line must be the header 'x,y,z', got '" + t + "'");
+            header = true;
+            continue;
+        }
+        if (fields.size() != 3)
+            throw InputError(path, where, "expected 3 values x,y,z, got " + std::to_string(fields.size()));
+        SimTK::Vec3 p;
+        for (int k = 0; k < 3; ++k) {
+            std::size_t used = 0;
+            double v = 0;
+            try {
+                v = std::stod(fields[k], &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != fields[k].size() || !std::isfinite(v))
+                throw InputError(path, where, std::string("'") + fields[k] + "' (" + "xyz"[k] + ") is not a finite number");
+            p[k] = v;
+        }
+        if (!(p[2] > 0)) throw InputError(path, where, "z (height above the ground) must be positive");
+        pts.push_back(p);
+        if (pts.size() > 2000) throw InputError(path, where, "more than 2000 points");
+    }
+    if (!header) throw InputError(path, "line " + std::to_string(lineNo), "no header 'x,y,z' and no points");
+    if (pts.empty()) throw InputError(path, "line " + std::to_string(lineNo), "the file has no points (only the header)");
+    return pts;
+}
+
+PointsField synthesizeAtPoints(const CoherentOptions& o, const std::vector<SimTK::Vec3>& points) {
+    checkCoherentOptions(o);
+    PointsField pf;
+    pf.points = points;
+    const double d = o.synth.directionRad;
+    pf.along = SimTK::Vec3(-std::sin(d), -std::cos(d), 0);
+    pf.lateral = SimTK::Vec3(std::cos(d), -std::sin(d), 0);
+    const double uRef = resolveSpectrumModel(o.synth).meanSpeedMs;
+    const ProfileSettings prof = calcProfileSettings(o);
+    std::vector<std::array<double, 2>> nodes;
+    std::vector<CoherentOutput> outs;
+    for (const SimTK::Vec3& p : points) {
+        const double y = ~p * pf.lateral, z = p[2];
+        std::size_t k = 0;
+        while (k < nodes.size() && std::hypot(nodes[k][0] - y, nodes[k][1] - z) >= kCoincidentM) ++k;
+        if (k == nodes.size()) nodes.push_back({y, z});
+        pf.node.push_back(k);
+        pf.delayS.push_back(uRef > 0.1 ? (~p * pf.along) / uRef : 0.0);
+        pf.meanSpeedMs.push_back(uRef * calcProfileFactor(prof, z));
+        outs.push_back({k, pf.delayS.back()});
+    }
+    pf.series = synthesizeCoherentOutputs(o, nodes, outs);
+    return pf;
+}
+
+FieldCheck calcFieldCheck(const CoherentOptions& o, const PointsField& pf, const std::vector<double>& freqs,
+                          std::size_t maxPairs) {
+    FieldCheck fc;
+    const CoherentSeries& s = pf.series;
+    const std::size_t N = s.samples, P = pf.points.size();
+    const double df = s.rateHz / double(N);
+    Eigen::FFT<double> fft;
+    std::vector<std::vector<std::complex<double>>> X[3];
+    std::vector<double> x(N);
+    for (int c = 0; c < 3; ++c)
+        for (std::size_t q = 0; q < P; ++q) {
+            double mean = 0;
+            for (std::size_t n = 0; n < N; ++n) mean += s.fluct(c, q, n);
+            mean /= double(N);
+            for (std::size_t n = 0; n < N; ++n) x[n] = s.fluct(c, q, n) - mean;
+            std::vector<std::complex<double>> out;
+            fft.fwd(out, x);
+            X[c].push_back(std::move(out));
+        }
+    const double norm = 2.0 / (double(N) * s.rateHz);
+    const double fTop = 0.25 * s.rateHz;
+    for (std::size_t q = 0; q < P; ++q) {
+        const SpectrumModel& m = s.models[pf.node[q]];
+        for (int c = 0; c < 3; ++c)
+            for (double lo = 0.01; lo < fTop; lo *= 2) {
+                BandCheck b;
+                b.point = q;
+                b.component = c;
+                b.lowHz = lo;
+                b.highHz = std::min(2 * lo, fTop);
+                for (std::size_t k = 1; k < (N + 1) / 2; ++k) {
+                    const double f = double(k) * df;
+                    if (f < b.lowHz || f >= b.highHz) continue;
+                    b.achieved += norm * std::norm(X[c][q][k]);
+                    b.target += calcModelPsd(m, c, f);
+                    ++b.bins;
+                }
+                if (b.bins == 0) continue;
+                b.achieved /= double(b.bins);
+                b.target /= double(b.bins);
+                fc.bands.push_back(b);
+            }
+    }
+    std::size_t pairs = 0;
+    for (std::size_t a = 0; a < P && pairs < maxPairs; ++a)
+        for (std::size_t b = a + 1; b < P && pairs < maxPairs; ++b, ++pairs) {
+            const auto& na = s.points[pf.node[a]];
+            const auto& nb = s.points[pf.node[b]];
+            const double r = std::hypot(na[0] - nb[0], na[1] - nb[1]);
+            const double tau = pf.delayS[a] - pf.delayS[b];
+            for (int c = 0; c < 3; ++c)
+                for (double f0 : freqs) {
+                    CoherenceCheck cc;
+                    cc.a = a;
+                    cc.b = b;
+                    cc.component = c;
+                    cc.separationM = r;
+                    cc.fHz = f0;
+                    double sab = 0, saa = 0, sbb = 0, num = 0, den = 0;
+                    for (std::size_t k = 1; k < (N + 1) / 2; ++k) {
+                        const double f = double(k) * df;
+                        if (std::abs(f - f0) > 0.1 * f0) continue;
+                        sab += std::real(X[c][a][k] * std::conj(X[c][b][k]) * std::polar(1.0, 2.0 * units::kPi * f * tau));
+                        saa += std::norm(X[c][a][k]);
+                        sbb += std::norm(X[c][b][k]);
+                        const double Sa = calcModelPsd(s.models[pf.node[a]], c, f);
+                        const double Sb = calcModelPsd(s.models[pf.node[b]], c, f);
+                        num += std::sqrt(Sa * Sb) * (r < kCoincidentM ? 1.0 : calcTargetCoherence(o, s.meanSpeedRefMs, c, r, f));
+                        den += std::sqrt(Sa * Sb);
+                        ++cc.bins;
+                    }
+                    if (cc.bins == 0 || !(saa > 0) || !(sbb > 0) || !(den > 0)) continue;
+                    cc.achieved = sab / std::sqrt(saa * sbb);
+                    cc.target = num / den;
+                    fc.coherence.push_back(cc);
+                }
+        }
+    return fc;
 }
 
 // ---------------------------------------------------------------------------

@@ -80,6 +80,70 @@ struct CoherentSeries {
 /// point at or below the roughness length.
 CoherentSeries synthesizeCoherent(const CoherentOptions& options, const std::vector<std::array<double, 2>>& points);
 
+/// An output series of synthesizeCoherentOutputs: the fluctuations of
+/// generation point `node` delayed by delayS (x(t - delayS), applied exactly
+/// as a phase per frequency; Taylor's frozen turbulence for a point delayS * U
+/// downwind of the generation plane).
+struct CoherentOutput {
+    std::size_t node = 0;
+    double delayS = 0;
+};
+/// As synthesizeCoherent, but values[c] holds one series per output (in
+/// their order) instead of one per point; points[] and models[] stay per point.
+CoherentSeries synthesizeCoherentOutputs(const CoherentOptions& options, const std::vector<std::array<double, 2>>& points,
+                                         const std::vector<CoherentOutput>& outputs);
+
+/// Load points for `wind synth --points`: CSV with the header line `x,y,z`
+/// (site frame, m; z above the ground), one point per line; '#' lines and
+/// blank lines are skipped. InputError(path, "line N", ...) for a malformed
+/// row, a non-finite value, z <= 0; InputError(path, "", ...) for a missing
+/// file or header, no rows, or more than 2000 rows.
+std::vector<SimTK::Vec3> readPointsFile(const std::string& path);
+
+/// The field at explicit points (site frame, wind from directionRad as in
+/// SynthOptions: clockwise from north, x = east, y = north): per point the
+/// east/north/up velocity U(z) along + fluctuations, the fluctuations
+/// generated on the distinct (lateral, height) positions and delayed by
+/// x_along / U_ref.
+struct PointsField {
+    std::vector<SimTK::Vec3> points;
+    CoherentSeries series;                 ///< values per point (outputs), fluctuations in the mean-wind frame
+    std::vector<std::size_t> node;         ///< generation point of each point
+    std::vector<double> delayS;            ///< per point
+    std::vector<double> meanSpeedMs;       ///< U(z) per point
+    SimTK::Vec3 along{1, 0, 0}, lateral{0, 1, 0};
+};
+PointsField synthesizeAtPoints(const CoherentOptions& options, const std::vector<SimTK::Vec3>& points);
+
+/// One line of the field check: achieved against target.
+struct BandCheck {
+    std::size_t point = 0;
+    int component = 0;
+    double lowHz = 0, highHz = 0;
+    std::size_t bins = 0;
+    double achieved = 0, target = 0;  ///< mean PSD over the band, (m/s)^2/Hz
+};
+struct CoherenceCheck {
+    std::size_t a = 0, b = 0;
+    int component = 0;
+    double separationM = 0;   ///< in the plane normal to the wind
+    double fHz = 0;
+    std::size_t bins = 0;
+    double achieved = 0, target = 0;  ///< co-coherence with the frozen-turbulence delay removed
+};
+struct FieldCheck {
+    std::vector<BandCheck> bands;
+    std::vector<CoherenceCheck> coherence;
+};
+/// Periodograms of the whole series of each point (fluctuations, mean
+/// removed): PSD averaged over octave bands from 0.01 Hz (the last band ends
+/// at the Nyquist frequency / 2), target = calcModelPsd averaged over the same
+/// bins; co-coherence Re(S_ab e^{i 2 pi f (tau_a - tau_b)}) / sqrt(S_aa S_bb)
+/// summed over the bins within +-10 % of each frequency, for every pair of
+/// points (at most maxPairs, in order), target = the coherence weighted by the PSD.
+FieldCheck calcFieldCheck(const CoherentOptions& options, const PointsField& field, const std::vector<double>& freqsHz,
+                          std::size_t maxPairs = 100);
+
 struct CoherentWindSettings {
     double fromAzimuth = 0;   ///< site azimuth the mean wind comes from (counter-clockwise from x), rad
     double groundZ = 0;       ///< site z of the ground, m

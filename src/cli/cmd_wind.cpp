@@ -1,5 +1,6 @@
 // boresight wind: wind data — block statistics and classes of measured
 // series (wind blocks), and synthetic turbulent wind (wind synth).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -10,6 +11,8 @@
 #include "src/cli/output_checks.hpp"
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
+#include "src/campaign/studies.hpp"
+#include "wind/coherent_field.hpp"
 #include "wind/wind_blocks.hpp"
 #include "wind/wind_reader.hpp"
 #include "wind/wind_synth.hpp"
@@ -86,7 +89,118 @@ struct SynthArgs {
     double directionDeg = 270;
     std::uint64_t seed = 1;
     std::string out;
+    double roughness = 0.01;
+    std::string lengthLaw = "iec";
+    CLI::Option* lengthLawOpt = nullptr;
+    std::string points;
+    std::string profile = "log";
+    double shearExponent = 0.15;
+    std::string decay = "12";
+    double coherenceScale = 0;
+    bool check = false;
+    std::string checkJson;
+    std::string checkFrequencies = "0.05,0.2,1";
 };
+
+const char* kComponentNames[3] = {"u", "v", "w"};
+
+// --points: the coherent field at the points of a file, one column set per point.
+void runSynthPoints(const SynthArgs& a, wind::SynthOptions o) {
+    wind::CoherentOptions co;
+    if (a.lengthLawOpt->count() == 0) o.lengthLaw = wind::LengthScaleLaw::En1991;
+    co.synth = o;
+    co.profile = wind::parseProfileLaw(a.profile, "--profile");
+    co.shearExponent = a.shearExponent;
+    const std::vector<double> decay = campaign::parseNumberList(a.decay, "--coherence-decay");
+    if (decay.size() != 1 && decay.size() != 3)
+        throw InputError("", "--coherence-decay", "give one decay or three (u,v,w)");
+    for (int c = 0; c < 3; ++c) co.coherence.decay[c] = decay.size() == 1 ? decay[0] : decay[c];
+    co.coherence.scaleM = a.coherenceScale;
+    wind::checkCoherentOptions(co);
+    const std::vector<double> freqs = campaign::parseNumberList(a.checkFrequencies, "--check-frequencies");
+    for (double f : freqs)
+        if (!(f > 0) || !std::isfinite(f) || f >= 0.5 * o.rateHz)
+            throw InputError("", "--check-frequencies", "frequencies must be positive and below the Nyquist frequency");
+    const std::vector<SimTK::Vec3> pts = wind::readPointsFile(a.points);
+    const wind::PointsField pf = wind::synthesizeAtPoints(co, pts);
+    const wind::CoherentSeries& s = pf.series;
+    char buf[512];
+    std::string text;
+    text += "# boresight wind synth --points (x = east, y = north, z = up; m/s; column set k = point k)\n";
+    std::snprintf(buf, sizeof buf,
+                  "# field=coherent spectrum=%s rms_speed=%g m/s at z_ref=%g m mean_speed_ref=%.6g m/s profile=%s "
+                  "roughness=%g m length_scale_law=%s coherence_decay=%g,%g,%g coherence_scale=%g m "
+                  "direction_from=%g deg rate=%g Hz duration=%g s seed=%llu\n",
+                  wind::spectrumName(o.kind).c_str(), o.speedMs, o.heightM, s.meanSpeedRefMs, a.profile.c_str(),
+                  o.roughnessM, wind::lengthScaleLawName(o.lengthLaw).c_str(), co.coherence.decay[0],
+                  co.coherence.decay[1], co.coherence.decay[2], wind::calcCoherenceScale(co), a.directionDeg,
+                  o.rateHz, o.durationS, static_cast<unsigned long long>(o.seed));
+    text += buf;
+    for (std::size_t q = 0; q < pts.size(); ++q) {
+        const wind::SpectrumModel& m = s.models[pf.node[q]];
+        std::snprintf(buf, sizeof buf,
+                      "# point %zu: x=%g y=%g z=%g m; mean speed %.6g m/s, sigma_u,v,w %.6g %.6g %.6g m/s, "
+                      "L_u,v,w %.6g %.6g %.6g m, delay %.6g s\n",
+                      q, pts[q][0], pts[q][1], pts[q][2], pf.meanSpeedMs[q], m.sigma[0], m.sigma[1], m.sigma[2],
+                      m.lengthM[0], m.lengthM[1], m.lengthM[2], pf.delayS[q]);
+        text += buf;
+    }
+    text += "time";
+    for (std::size_t q = 0; q < pts.size(); ++q)
+        text += ",u_" + std::to_string(q) + ",v_" + std::to_string(q) + ",w_" + std::to_string(q);
+    text += "\n";
+    for (std::size_t n = 0; n < s.samples; ++n) {
+        std::snprintf(buf, sizeof buf, "%.6f", double(n) / s.rateHz);
+        text += buf;
+        for (std::size_t q = 0; q < pts.size(); ++q) {
+            const SimTK::Vec3 v = (pf.meanSpeedMs[q] + s.fluct(0, q, n)) * pf.along + s.fluct(1, q, n) * pf.lateral +
+                                  SimTK::Vec3(0, 0, s.fluct(2, q, n));
+            std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g", v[0], v[1], v[2]);
+            text += buf;
+        }
+        text += "\n";
+    }
+    writeOutput(a.out, text);
+    std::ostream& log = a.out == "-" ? std::cerr : std::cout;
+    if (a.out != "-")
+        log << "Coherent synthetic wind written to " << a.out << ": " << pts.size() << " point(s), " << s.samples
+            << " samples at " << o.rateHz << " Hz\n";
+    if (!a.check && a.checkJson.empty()) return;
+    const wind::FieldCheck fc = wind::calcFieldCheck(co, pf, freqs);
+    nlohmann::json j;
+    j["schema"] = "boresight.wind-field-check/1";
+    j["samples"] = s.samples;
+    j["rate_hz"] = o.rateHz;
+    j["bands"] = nlohmann::json::array();
+    j["coherence"] = nlohmann::json::array();
+    std::ostringstream t;
+    t << "\nPSD per octave band (periodogram of the whole series, fluctuations in the mean-wind frame):\n"
+      << "point comp        band Hz  bins     achieved       target  ratio\n";
+    for (const auto& b : fc.bands) {
+        std::snprintf(buf, sizeof buf, "%5zu    %s  %6.3f-%6.3f %5zu %12.5g %12.5g  %.3f\n", b.point,
+                      kComponentNames[b.component], b.lowHz, b.highHz, b.bins, b.achieved, b.target,
+                      b.achieved / b.target);
+        t << buf;
+        j["bands"].push_back({{"point", b.point}, {"component", kComponentNames[b.component]}, {"low_hz", b.lowHz},
+                              {"high_hz", b.highHz}, {"bins", b.bins}, {"achieved_m2_s2_hz", b.achieved},
+                              {"target_m2_s2_hz", b.target}, {"ratio", b.achieved / b.target}});
+    }
+    t << "\nCo-coherence (frozen-turbulence delay removed; bins within +-10 % of f):\n"
+      << "(std error: the statistical standard error (1 - target^2) / sqrt(2 bins) of one realisation)\n"
+      << "    a     b comp  separation m   f Hz  bins  achieved  target  difference  std error\n";
+    for (const auto& c : fc.coherence) {
+        const double se = (1 - c.target * c.target) / std::sqrt(2.0 * double(c.bins));
+        std::snprintf(buf, sizeof buf, "%5zu %5zu    %s  %12.3f %6.3f %5zu  %8.3f %7.3f  %+10.3f  %9.3f\n", c.a, c.b,
+                      kComponentNames[c.component], c.separationM, c.fHz, c.bins, c.achieved, c.target,
+                      c.achieved - c.target, se);
+        t << buf;
+        j["coherence"].push_back({{"a", c.a}, {"b", c.b}, {"component", kComponentNames[c.component]},
+                                  {"separation_m", c.separationM}, {"f_hz", c.fHz}, {"bins", c.bins},
+                                  {"achieved", c.achieved}, {"target", c.target}, {"std_error", se}});
+    }
+    if (a.check) log << t.str();
+    if (!a.checkJson.empty()) writeOutput(a.checkJson, j.dump(2) + "\n");
+}
 
 void runSynth(const SynthArgs& a) {
     wind::SynthOptions o;
@@ -100,6 +214,11 @@ void runSynth(const SynthArgs& a) {
     o.heightM = a.height;
     o.directionRad = units::degToRad(a.directionDeg);
     o.seed = a.seed;
+    o.roughnessM = a.roughness;
+    o.lengthLaw = wind::parseLengthScaleLaw(a.lengthLaw, "--length-scale-law");
+    if (!a.points.empty()) return runSynthPoints(a, o);
+    if (a.check || !a.checkJson.empty())
+        throw InputError("", "--check", "the field check needs --points (two or more points for the coherence)");
     wind::SynthResult r = wind::synthesizeWind(o);
     const std::vector<std::string> desc = wind::describeSynth(o, r);
     const std::string& params = desc[0];
@@ -180,7 +299,33 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     s->lengthOpt = synth->add_option("--length-scale", s->lengthScale,
                       "Kaimal and von Karman: along-wind integral length scale xLu, m (default 5.67*min(z, 60 m), "
                       "IEC 61400-1: 56.7 m at 10 m); Davenport: its length L_D (default 1200 m)");
-    synth->add_option("--height", s->height, "Height above ground z, m, for the defaults (default 10)");
+    synth->add_option("--height", s->height,
+                      "Height above ground z, m, for the defaults (default 10); with --points the reference height "
+                      "at which --speed, --turbulence-intensity and --length-scale are given");
+    synth->add_option("--roughness", s->roughness,
+                      "Roughness length z0, m (default 0.01): default turbulence intensity 1/ln(z/z0), the log "
+                      "profile and the en1991 length scale");
+    s->lengthLawOpt = synth->add_option("--length-scale-law", s->lengthLaw,
+                      "Default length scale with height: iec (8.1*0.7*min(z,60 m); default for one point) or "
+                      "en1991 (300 m (z/200 m)^(0.67+0.05 ln z0); default with --points)");
+    synth->add_option("--points", s->points,
+                      "CSV file with the header x,y,z and one point per line (site frame, m, z above ground): "
+                      "generate the spatially coherent field at these points and write time,u_0,v_0,w_0,u_1,... "
+                      "(docs/wind-data.md, 6.6)");
+    synth->add_option("--profile", s->profile, "With --points: mean profile log (default) or power")
+        ->check(CLI::IsMember({"log", "power"}));
+    synth->add_option("--shear-exponent", s->shearExponent, "With --points and --profile power: alpha (default 0.15)");
+    synth->add_option("--coherence-decay", s->decay,
+                      "With --points: decay a of exp(-a sqrt((f r/U)^2 + (0.12 r/L_c)^2)), one value or u,v,w "
+                      "(default 12, IEC 61400-1)");
+    synth->add_option("--coherence-scale", s->coherenceScale,
+                      "With --points: L_c, m (default 8.1*0.7*min(z_ref, 60 m))");
+    synth->add_flag("--check", s->check,
+                    "With --points: print the achieved PSD per octave band and the co-coherence of every pair "
+                    "at --check-frequencies against the targets");
+    synth->add_option("--check-json", s->checkJson, "With --points: write the field check as JSON ('-' for stdout)");
+    synth->add_option("--check-frequencies", s->checkFrequencies,
+                      "Frequencies of the coherence check, Hz (default 0.05,0.2,1)");
     synth->add_option("--direction", s->directionDeg,
                       "Direction the mean wind comes from, deg clockwise from north (default 270: from the west, "
                       "so u is along-wind and v lateral)");

@@ -8,12 +8,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <complex>
 #include <vector>
 
 #include "src/common/error.hpp"
 #include "src/common/units.hpp"
 #include "src/common/yaml_util.hpp"
+#include "support/test_util.hpp"
 #include "wind/coherent_field.hpp"
 #include "wind/wind_case.hpp"
 #include "wind/wind_field.hpp"
@@ -344,6 +347,99 @@ TEST(CoherentField, CaseKeysBuildTheFieldAndBadValuesNameTheKey) {
     // field: coherent needs synthetic wind.
     EXPECT_THROW(makeWindCase(windSection("source: file\nfiles: [x.dat]\nfield: coherent").at("wind"), 0.0, 10.0, 1, "."),
                  InputError);
+}
+
+}  // namespace
+}  // namespace boresight::wind
+
+namespace boresight::wind {
+namespace {
+
+using boresight::testing::runCli;
+using boresight::testing::TempDir;
+
+TEST(WindSynthPoints, WritesOneColumnSetPerPointAndChecksTheField) {
+    TempDir dir;
+    const auto pts = dir.path() / "points.csv";
+    std::ofstream(pts) << "# two heights and a point 20 m downwind\nx,y,z\n0,0,10\n0,0,30\n\n20,0,30\n";
+    const auto out = dir.path() / "field.csv", json = dir.path() / "check.json";
+    auto r = runCli({"wind", "synth", "--speed", "10", "--duration", "600", "--points", pts.string(), "--out",
+                     out.string(), "--check", "--check-json", json.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("Co-coherence"), std::string::npos) << r.out;
+    const std::string text = testing::readText(out);
+    EXPECT_NE(text.find("\ntime,u_0,v_0,w_0,u_1,v_1,w_1,u_2,v_2,w_2\n"), std::string::npos);
+    // Points 1 and 2 share their lateral position and height: point 2 is point 1
+    // delayed by 20 m / U_ref (frozen turbulence). Compare the along-wind column
+    // (wind from 270 deg: u is along-wind) of point 2 at t with point 1 at t - delay.
+    std::istringstream in(text);
+    std::string line;
+    std::vector<std::vector<double>> rows;
+    double uRef = 0;
+    while (std::getline(in, line)) {
+        const auto at = line.find("mean_speed_ref=");
+        if (at != std::string::npos) uRef = std::stod(line.substr(at + 15));
+        if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+        std::vector<double> row;
+        std::stringstream ss(line);
+        std::string f;
+        while (std::getline(ss, f, ',')) row.push_back(std::stod(f));
+        rows.push_back(row);
+    }
+    ASSERT_EQ(rows.size(), 12000u);
+    ASSERT_GT(uRef, 5.0);
+    // 20 m / U samples of delay, generally not a whole number: compare the
+    // variance of the difference with a shift of the nearest whole samples
+    // against that of unrelated points (the heights 10 and 30 m).
+    const long shift = std::lround(20.0 / uRef * 20.0);
+    double dDelayed = 0, dOther = 0;
+    for (std::size_t n = 1000; n < 11000; ++n) {
+        dDelayed += std::pow(rows[n][7] - rows[n - shift][4], 2);
+        dOther += std::pow(rows[n][4] - rows[n][1], 2);
+    }
+    EXPECT_LT(dDelayed, 0.05 * dOther);
+    const std::string j = testing::readText(json);
+    EXPECT_NE(j.find("boresight.wind-field-check/1"), std::string::npos);
+    EXPECT_NE(j.find("\"std_error\""), std::string::npos);
+}
+
+TEST(WindSynthPoints, BadInputExitsTwoNamingFileAndLine) {
+    TempDir dir;
+    struct Case {
+        const char* content;
+        const char* expect;
+    };
+    const Case cases[] = {
+        {"x,y,z\n", "line 1: the file has no points"},
+        {"# nothing\n", "no header"},
+        {"x,y,z\n0,0,10\n1,2\n", "line 3: expected 3 values"},
+        {"x,y,z\n0,0,10\n1,2,abc\n", "line 3: 'abc' (z) is not a finite number"},
+        {"x,y,z\n0,0,10\n1,nan,3\n", "line 3: 'nan' (y) is not a finite number"},
+        {"x,y,z\n0,0,-10\n", "line 2: z (height above the ground) must be positive"},
+        {"a,b,c\n0,0,10\n", "line 1: the first line must be the header"},
+    };
+    int i = 0;
+    for (const Case& c : cases) {
+        const auto f = dir.path() / ("p" + std::to_string(i++) + ".csv");
+        std::ofstream(f) << c.content;
+        auto r = runCli({"wind", "synth", "--speed", "10", "--duration", "60", "--points", f.string(), "--out",
+                         (dir.path() / "o.csv").string()});
+        EXPECT_EQ(r.exitCode, 2) << c.content;
+        EXPECT_NE(r.err.find(f.filename().string()), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    }
+    const auto good = dir.path() / "good.csv";
+    std::ofstream(good) << "x,y,z\n0,0,10\n0,5,10\n";
+    const std::vector<std::vector<std::string>> badOptions = {
+        {"--roughness", "-0.1"}, {"--roughness", "nan"}, {"--coherence-decay", "-3"},
+        {"--coherence-decay", "12,inf,3"}, {"--height", "-5"}, {"--height", "nan"}, {"--coherence-scale", "-1"}};
+    for (const auto& o : badOptions) {
+        std::vector<std::string> args = {"wind", "synth", "--speed", "10", "--duration", "60", "--points",
+                                         good.string(), "--out", (dir.path() / "o.csv").string(), o[0], o[1]};
+        auto r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << o[0] << " " << o[1] << ": " << r.err;
+        EXPECT_NE(r.err.find(o[0]), std::string::npos) << r.err;
+    }
 }
 
 }  // namespace
