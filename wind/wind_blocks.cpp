@@ -273,4 +273,18 @@ nlohmann::json catalogToJson(const WindSeries& s, const BlockCatalog& cat) {
     return j;
 }
 
+WindSeries calcRescaledSeries(const WindSeries& in, double r) {
+    if (!std::isfinite(r) || r <= 0 || r > 100)
+        throw InputError("", "rescale", "the speed ratio must be positive and at most 100");
+    WindSeries s = in;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s.t[i] /= r;
+        s.u[i] *= r;
+        s.v[i] *= r;
+        s.w[i] *= r;
+    }
+    s.rateHz *= r;
+    return s;
+}
+
 }  // namespace boresight::wind

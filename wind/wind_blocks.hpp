@@ -80,4 +80,11 @@ std::string formatBlockTable(const WindSeries& series, const BlockCatalog& catal
 /// sources lists each file with its SHA-256.
 nlohmann::json catalogToJson(const WindSeries& series, const BlockCatalog& catalog);
 
+/// A block rescaled to another speed by f L / U similarity (docs/wind-data.md,
+/// 4.1): u, v, w multiplied by `speedRatio` = U2 / U1 and time divided by it
+/// (t_i / r, rate r times higher), so that f S(f) / sigma^2 as a function of
+/// f L / U is unchanged: the eddies keep their size and pass r times faster.
+/// Throws InputError("", "rescale", ...) unless 0 < speedRatio <= 100 (finite).
+WindSeries calcRescaledSeries(const WindSeries& series, double speedRatio);
+
 }  // namespace boresight::wind

@@ -85,7 +85,7 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
     if (coherent && source != "synthetic")
         n.at("field").fail("field: coherent needs source: synthetic (a measured block is one point in space)");
     if (source == "synthetic") {
-        for (const char* k : {"files", "columns", "block", "class_ms", "block_s", "speed_scale"})
+        for (const char* k : {"files", "columns", "block", "class_ms", "block_s", "speed_scale", "rescale_to_ms"})
             if (n.has(k)) n.at(k).fail(std::string("'") + k + "' applies to source: file");
         SynthOptions o;
         o.speedMs = n.getDoubleIn("speed_ms", 0.01, 100.0);
@@ -201,6 +201,32 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
             block = static_cast<std::size_t>(b);
         }
         series = selectBlock(all, bo.blockS, block);
+        double ratio = 1.0;
+        if (n.has("rescale_to_ms")) {
+            if (n.has("speed_scale")) n.fail("give either 'speed_scale' or 'rescale_to_ms'");
+            // f L / U similarity: amplitudes x r, time / r. A run of D seconds needs
+            // D r seconds of the original data: the block, continued by the data
+            // after it when the block alone is too short.
+            const double target = n.getDoubleIn("rescale_to_ms", 0.01, 100.0);
+            const double blockRms = rmsHorizontal(series);
+            ratio = target / blockRms;
+            if (!(ratio > 0) || ratio > 100)
+                n.at("rescale_to_ms").fail("the block's RMS speed " + formatGeneral(blockRms) +
+                                           " m/s cannot be rescaled to " + formatGeneral(target) + " m/s");
+            const std::size_t needed =
+                static_cast<std::size_t>(std::ceil(durationS * ratio * series.rateHz - 1e-9));
+            if (needed > series.size()) {
+                const SampleRange range = calcBlockRange(all, bo.blockS, block);
+                if (range.first + needed > all.size())
+                    n.at("rescale_to_ms").fail(
+                        "rescaled by " + formatGeneral(ratio) + " the run of " + formatGeneral(durationS) +
+                        " s needs " + formatGeneral(needed / series.rateHz) + " s of data from the start of block " +
+                        std::to_string(block) + ", but the files hold " +
+                        formatGeneral((all.size() - range.first) / series.rateHz) + " s from there");
+                series = extractSamples(all, range.first, needed, true);
+            }
+            series = calcRescaledSeries(series, ratio);
+        }
         const double scale = n.getDoubleIn("speed_scale", 1.0, 1e-3, 100.0);
         if (scale != 1.0)
             for (std::size_t i = 0; i < series.size(); ++i) {
@@ -215,6 +241,7 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
             n.fail("the wind block covers " + formatGeneral(covered) + " s, shorter than the run (" +
                    formatGeneral(durationS) + " s)");
         desc << "measured wind, block " << block << " of " << paths.size() << " file(s)";
+        if (ratio != 1.0) desc << ", rescaled by f L / U similarity (speed and 1 / time x " << ratio << ")";
         if (scale != 1.0) desc << ", scaled by " << scale;
     } else {
         n.at("source").fail("source must be 'synthetic' or 'file', got '" + source + "'");

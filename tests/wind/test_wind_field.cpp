@@ -18,6 +18,9 @@
 #include "src/common/yaml_util.hpp"
 #include "support/test_util.hpp"
 #include "wind/coherent_field.hpp"
+#include "wind/welch.hpp"
+#include "wind/wind_blocks.hpp"
+#include "wind/wind_reader.hpp"
 #include "wind/wind_case.hpp"
 #include "wind/wind_field.hpp"
 #include "wind/wind_synth.hpp"
@@ -439,6 +442,102 @@ TEST(WindSynthPoints, BadInputExitsTwoNamingFileAndLine) {
         auto r = runCli(args);
         EXPECT_EQ(r.exitCode, 2) << o[0] << " " << o[1] << ": " << r.err;
         EXPECT_NE(r.err.find(o[0]), std::string::npos) << r.err;
+    }
+}
+
+}  // namespace
+}  // namespace boresight::wind
+
+namespace boresight::wind {
+namespace {
+
+// Non-dimensional spectrum f S(f) / sigma^2 of u (mean removed) at n = f / U
+// (L, the eddy size, is the same before and after the rescaling).
+struct NonDimSpectrum {
+    std::vector<double> n, fS;
+};
+NonDimSpectrum nonDim(const WindSeries& s, std::size_t segment) {
+    std::vector<double> u(s.u.begin(), s.u.end());
+    double mean = 0, var = 0, U = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        mean += u[i];
+        U += std::hypot(s.u[i], s.v[i]);
+    }
+    mean /= u.size();
+    U /= u.size();
+    for (double& x : u) var += (x - mean) * (x - mean);
+    var /= u.size();
+    const WelchPsd p = calcWelchPsd(u, s.rateHz, segment);
+    NonDimSpectrum r;
+    for (std::size_t k = 1; k < p.freqHz.size(); ++k) {
+        r.n.push_back(p.freqHz[k] / U);
+        r.fS.push_back(p.freqHz[k] * p.psd[k] / var);
+    }
+    return r;
+}
+
+TEST(WindRescale, SimilarityKeepsTheNonDimensionalSpectrumAndAmplitudeScalingDoesNot) {
+    const std::vector<std::string> files = {testing::sourcePath("data/wind/TOA5_6843.ts_Above_2012_06_07_1245.dat"),
+                                            testing::sourcePath("data/wind/TOA5_6843.ts_Above_2012_06_07_1300.dat")};
+    YamlNode n = YamlNode::loadString("wind:\n  source: file\n  files: [" + files[0] + ", " + files[1] +
+                                          "]\n  block_s: 300\n  block: 0\n  rescale_to_ms: 6\n  ramp_s: 0\n",
+                                      "case.yaml");
+    constexpr double kRun = 300;
+    const WindCase wc = makeWindCase(n.at("wind"), 0.0, kRun, 1, ".");
+    const auto* field = dynamic_cast<const SeriesWind*>(wc.field.get());
+    ASSERT_NE(field, nullptr);
+    const WindSeries& scaled = field->series();
+    // The original data behind it: the same samples from the start of block 0.
+    const WindSeries all = readWindFiles(files, ReadOptions{});
+    const WindSeries block0 = selectBlock(all, 300, 0);
+    double acc = 0;
+    for (std::size_t i = 0; i < block0.size(); ++i) acc += block0.u[i] * block0.u[i] + block0.v[i] * block0.v[i];
+    const double r = 6.0 / std::sqrt(acc / block0.size());
+    ASSERT_GT(r, 1.5);
+    EXPECT_NEAR(wc.rmsSpeedMs / std::sqrt(acc / block0.size()), r, 0.2 * r);  // over the longer stretch, about r
+    // It covers the run: the block was continued by the data after it.
+    EXPECT_GE(scaled.t.back() + 1 / scaled.rateHz, kRun - 1e-9);
+    EXPECT_NEAR(scaled.rateHz, r * all.rateHz, 1e-9);
+    const WindSeries original = extractSamples(all, 0, scaled.size(), true);
+    constexpr std::size_t kSegment = 1024;
+    const NonDimSpectrum a = nonDim(original, kSegment), b = nonDim(scaled, kSegment);
+    ASSERT_EQ(a.n.size(), b.n.size());
+    for (std::size_t k = 0; k < a.n.size(); ++k) {
+        EXPECT_NEAR(b.n[k] / a.n[k], 1.0, 1e-9) << k;  // same f / U at every bin
+        EXPECT_NEAR(b.fS[k], a.fS[k], 1e-9 * std::max(1e-3, a.fS[k])) << k;
+    }
+    // Amplitude only (the historical speed_scale): f stays, U grows by r, so the
+    // same f S / sigma^2 now sits at f / U r times lower: the spectrum moved.
+    WindSeries amp = original;
+    for (std::size_t i = 0; i < amp.size(); ++i) {
+        amp.u[i] *= r;
+        amp.v[i] *= r;
+        amp.w[i] *= r;
+    }
+    const NonDimSpectrum c = nonDim(amp, kSegment);
+    EXPECT_NEAR(c.n[10] / a.n[10], 1 / r, 1e-9);
+    // The rescaled series has the spectrum at U2 = 6 m/s of eddies of the same size;
+    // expressed in Hz it is r times higher: the peak frequency (of f S) moves up by r.
+    auto peak = [](const NonDimSpectrum& s) {
+        std::size_t best = 0;
+        for (std::size_t k = 0; k < s.fS.size(); ++k)
+            if (s.fS[k] > s.fS[best]) best = k;
+        return s.n[best];
+    };
+    EXPECT_NEAR(peak(b) / peak(a), 1.0, 1e-9);
+    EXPECT_NEAR(peak(c) / peak(a), 1 / r, 1e-9);
+    // Bad values name the key.
+    for (const char* bad : {"rescale_to_ms: -1\n", "rescale_to_ms: 600\n", "rescale_to_ms: 6\n  speed_scale: 2\n",
+                            "rescale_to_ms: 60\n"}) {
+        YamlNode m = YamlNode::loadString("wind:\n  source: file\n  files: [" + files[0] + ", " + files[1] +
+                                              "]\n  block_s: 300\n  block: 0\n  " + bad,
+                                          "case.yaml");
+        try {
+            makeWindCase(m.at("wind"), 0.0, kRun, 1, ".");
+            ADD_FAILURE() << bad;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("case.yaml"), std::string::npos) << e.what();
+        }
     }
 }
 
