@@ -37,7 +37,7 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
                          "reference_height_m", "shear_exponent", "frozen_turbulence", "air_density_kg_m3", "ramp_s",
                          "aerodynamic_damping", "field", "profile", "roughness_length_m", "shear_fluctuations",
                          "length_scale_law", "coherence_decay", "coherence_scale_m", "grid_spacing_m", "grid_width_m",
-                         "grid_bottom_m", "grid_top_m"});
+                         "grid_bottom_m", "grid_top_m", "direction"});
     WindCase wc;
     SeriesWindSettings ws;
     const std::string fieldKind = n.getString("field", "series");
@@ -74,6 +74,12 @@ WindCase makeWindCase(const YamlNode& n, double telescopeAzimuth, double duratio
             n.at("length_scale_law").fail(e.reason());
         }
     }
+    const std::string direction = n.getString("direction", "measured");
+    if (direction != "measured" && direction != "mean")
+        n.at("direction").fail("direction must be 'measured' (the series' own direction about its mean) or 'mean' "
+                               "(fixed along the mean), got '" + direction + "'");
+    if (coherent && n.has("direction")) n.at("direction").fail("'direction' applies to field: series");
+    ws.measuredDirection = direction == "measured";
     ws.frozenTurbulence = n.getBool("frozen_turbulence", true);
     ws.rampS = n.getDoubleIn("ramp_s", 5.0, 0.0, 1e4);
     wc.aero.airDensity = n.getDoubleIn("air_density_kg_m3", 0.74, 0.01, 2.0);

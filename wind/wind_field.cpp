@@ -13,7 +13,7 @@ SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
     profile_.roughnessM = s_.roughnessM;
     profile_.referenceHeightM = s_.referenceHeightM;
     if (series_.size() < 2) throw RunError("wind series has fewer than two samples");
-    double su = 0, sv = 0, sw = 0;
+    double su = 0, sv = 0, sw = 0, mag = 0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < series_.size(); ++i) {
         if (!std::isfinite(series_.u[i]) || !std::isfinite(series_.v[i]) || !std::isfinite(series_.w[i]))
@@ -21,6 +21,7 @@ SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
         su += series_.u[i];
         sv += series_.v[i];
         sw += series_.w[i];
+        mag += std::hypot(series_.u[i], series_.v[i]);
         ++n;
     }
     su /= n;
@@ -31,14 +32,16 @@ SeriesWind::SeriesWind(WindSeries series, const SeriesWindSettings& settings)
         // No mean direction: keep the axes as they are, point the gust delays along x.
         rotation_ = 0;
         meanDir_ = SimTK::Vec3(1, 0, 0);
-        return;
+    } else {
+        // Target direction of motion: away from fromAzimuth.
+        const double target = s_.fromAzimuth + M_PI;
+        rotation_ = target - std::atan2(sv, su);
+        cosRotation_ = std::cos(rotation_);
+        sinRotation_ = std::sin(rotation_);
+        meanDir_ = SimTK::Vec3(std::cos(target), std::sin(target), 0);
     }
-    // Target direction of motion: away from fromAzimuth.
-    const double target = s_.fromAzimuth + M_PI;
-    rotation_ = target - std::atan2(sv, su);
-    cosRotation_ = std::cos(rotation_);
-    sinRotation_ = std::sin(rotation_);
-    meanDir_ = SimTK::Vec3(std::cos(target), std::sin(target), 0);
+    // Along the mean direction every sample keeps its magnitude: the mean is that of |U_h|.
+    if (!s_.measuredDirection) meanSpeed_ = mag / n;
 }
 
 SimTK::Vec3 SeriesWind::velocity(const SimTK::Vec3& p, double t) const {
@@ -55,6 +58,10 @@ SimTK::Vec3 SeriesWind::at(double ts, double shear, double t) const {
     const Eigen::Vector3d w = calcWindAt(series_, ts);
     const double c = cosRotation_, s = sinRotation_;
     SimTK::Vec3 v(c * w(0) - s * w(1), s * w(0) + c * w(1), w(2));
+    if (!s_.measuredDirection) {
+        const double h = std::hypot(w(0), w(1));
+        v = SimTK::Vec3(h * meanDir_[0], h * meanDir_[1], w(2));
+    }
     double scale = 1;
     if (s_.shearFluctuations) scale = shear;
     else v += (shear - 1) * (meanSpeed_ * meanDir_ + SimTK::Vec3(0, 0, meanVertical_));

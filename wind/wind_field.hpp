@@ -60,6 +60,12 @@ struct SeriesWindSettings {
     /// fluctuations keep the series' amplitude at every height, as
     /// sigma_u is constant with height in EN 1991-1-4 (4.4)).
     bool shearFluctuations = true;
+    /// true (default): the block is turned as a whole, so the instantaneous
+    /// direction (the angle of attack of the loads) follows the measured
+    /// direction about its mean; false: every sample's horizontal velocity is
+    /// put along the mean direction with its magnitude (fixed angle of
+    /// attack, speed fluctuations kept).
+    bool measuredDirection = true;
     bool frozenTurbulence = true;   // gusts travel downwind at the mean speed
     double rampS = 5;               // the wind is faded in over this time (smoothstep), s
 };

@@ -543,3 +543,53 @@ TEST(WindRescale, SimilarityKeepsTheNonDimensionalSpectrumAndAmplitudeScalingDoe
 
 }  // namespace
 }  // namespace boresight::wind
+
+namespace boresight::wind {
+namespace {
+
+double wrapAngle(double a) { return std::remainder(a, 2 * units::kPi); }
+
+TEST(WindDirection, MeasuredDirectionIsATimeVaryingAngleOfAttackOrFixedOnRequest) {
+    SynthOptions o;
+    o.speedMs = 6;
+    o.durationS = 120;
+    o.turbulenceIntensity = 0.4;  // light-wind like: direction swings of tens of degrees
+    o.directionRad = units::degToRad(200);
+    const WindSeries s = synthesizeWind(o).series;
+    double mu = 0, mv = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        mu += s.u[i];
+        mv += s.v[i];
+    }
+    const double meanAngle = std::atan2(mv, mu);
+    SeriesWindSettings ws;
+    ws.rampS = 0;
+    ws.frozenTurbulence = false;
+    ws.fromAzimuth = units::degToRad(40);
+    SeriesWind measured(s, ws);
+    ws.measuredDirection = false;
+    SeriesWind fixed(s, ws);
+    const double meanTo = std::atan2(measured.meanDirection()[1], measured.meanDirection()[0]);
+    double maxSwing = 0;
+    for (std::size_t i = 0; i < s.size(); i += 37) {
+        const double t = s.t[i];
+        const SimTK::Vec3 a = measured.velocity(SimTK::Vec3(0, 0, 10), t), b = fixed.velocity(SimTK::Vec3(0, 0, 10), t);
+        const double measuredSwing = wrapAngle(std::atan2(s.v[i], s.u[i]) - meanAngle);
+        EXPECT_NEAR(wrapAngle(std::atan2(a[1], a[0]) - meanTo), measuredSwing, 1e-9) << t;
+        EXPECT_NEAR(std::hypot(a[0], a[1]), std::hypot(s.u[i], s.v[i]), 1e-9);
+        EXPECT_NEAR(wrapAngle(std::atan2(b[1], b[0]) - meanTo), 0.0, 1e-9) << t;  // fixed angle of attack
+        EXPECT_NEAR(std::hypot(b[0], b[1]), std::hypot(s.u[i], s.v[i]), 1e-9);   // same speed
+        EXPECT_NEAR(b[2], s.w[i], 1e-12);
+        maxSwing = std::max(maxSwing, std::abs(measuredSwing));
+    }
+    EXPECT_GT(maxSwing, units::degToRad(20));  // the test has direction changes to see
+    // The case key.
+    const WindCase wc = makeWindCase(windSection("source: synthetic\nspeed_ms: 6\ndirection: mean").at("wind"), 0.0, 10.0,
+                                     1, ".");
+    EXPECT_GT(wc.meanSpeedMs, 0.0);
+    EXPECT_THROW(makeWindCase(windSection("source: synthetic\nspeed_ms: 6\ndirection: gusty").at("wind"), 0.0, 10.0, 1, "."),
+                 InputError);
+}
+
+}  // namespace
+}  // namespace boresight::wind
