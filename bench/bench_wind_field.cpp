@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -40,11 +41,12 @@ int main(int argc, char** argv) {
         std::vector<std::array<double, 2>> pts;
         for (int i = 0; static_cast<int>(pts.size()) < n; ++i) pts.push_back({(i % cols) * spacing, 2 + (i / cols) * spacing});
         const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         const wind::CoherentSeries s = wind::synthesizeCoherent(o, pts);
-        const double t = bench::seconds(t0);
+        const double t = bench::seconds(t0), cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
         std::cout << n << " points (" << cols << " columns, " << spacing << " m apart), " << duration << " s at " << rate
                   << " Hz (" << s.samples << " samples, FFT " << s.fftLength << "): generation " << t
-                  << " s; no factorisation above " << s.independentAboveHz[0] << " Hz\n";
+                  << " s wall, " << cpu << " s CPU; no factorisation above " << s.independentAboveHz[0] << " Hz\n";
     }
     // The grid field of a case (defaults: 9 x 8 nodes every 10 m) and its sampling at 100 load points.
     wind::CoherentWindSettings ws;

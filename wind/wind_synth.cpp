@@ -77,7 +77,7 @@ ProfileLaw parseProfileLaw(const std::string& text, const std::string& where) {
 double calcMinimumHeight(double z0) { return std::max(kZMin, 10.0 * z0); }
 
 double calcLengthScale(LengthScaleLaw law, double z, double z0) {
-    if (law == LengthScaleLaw::Iec) return 8.1 * 0.7 * std::min(z, 60.0);
+    if (law == LengthScaleLaw::Iec) return 8.1 * (0.7 * std::min(z, 60.0));  // the historical rounding
     const double a = 0.67 + 0.05 * std::log(z0);
     return 300.0 * std::pow(std::min(std::max(z, calcMinimumHeight(z0)), 200.0) / 200.0, a);
 }
