@@ -285,7 +285,10 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         "synth",
         "Generate synthetic turbulent wind (u, v, w at one point) from a model spectrum by the spectral "
         "representation method (random phases, inverse FFT) and write it as CSV time,u,v,w (x = east, "
-        "y = north, z = up). The RMS horizontal speed of the whole series equals --speed exactly.");
+        "y = north, z = up). The RMS horizontal speed of the whole series equals --speed exactly. With --points "
+        "FILE: the spatially coherent field (EN 1991-1-4 profile and turbulence with height, IEC exponential "
+        "coherence, Veers' method) at the points of the file, one column set per point; --check compares its "
+        "spectra and coherence with the targets (docs/wind-data.md, 6.6).");
     synth->add_option("--speed", s->speed, "RMS horizontal wind speed sqrt(mean(u^2+v^2)), m/s")->required();
     synth->add_option("--duration", s->duration, "Duration, s")->required();
     synth->add_option("--rate", s->rate, "Sampling rate, Hz (default 20)");
