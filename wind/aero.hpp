@@ -8,7 +8,8 @@
 // moves:
 //   dish   : theta = angle between -e and the axis x_A; n = unit part of e
 //            normal to x_A;  F = q A (cx(theta) x_A + cn(theta) n),
-//            M = q A L cm(theta) (x_A x n)
+//            M = q A L cm(theta) (x_A x n); with rings x sectors panels each
+//            panel takes its share with its own wind (DishPanel)
 //   bluff  : beta = direction the wind comes from in the aero frame's x-y
 //            plane; F_A = q A (cx, cy, cz)(beta), M_A = q A L (cmx, cmy, cmz)(beta)
 //   member : per beam element of length l, cross-flow drag of the velocity
@@ -18,6 +19,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "src/model/builder.hpp"
@@ -45,6 +47,31 @@ void interpolateCoefficients(const model::AeroSpec& a, double angle, double* out
 /// frame, N and N m). Allocates nothing.
 void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, const SimTK::Vec3& v, double rho,
                      SimTK::Vec3& force, SimTK::Vec3& torque);
+/// One panel of a dish element (docs/wind-loads.md, "Panels"). The panels
+/// lie in the plane x_A = 0 through the reference point, on the aperture disc
+/// of area A. A panel with the relative wind v (q, e, theta, n as for the
+/// whole dish) carries, at its centroid,
+///   F_i = q (A_i cx(theta) - cm(theta) (w_i . n)) x_A + q A_i cn(theta) n
+/// with the moment weight w_i = A L A_i J^-1 r_i (J = sum A_j r_j r_j^T over
+/// the panels, in the aperture plane): in a uniform wind the panel forces add
+/// up to the dish force and their moment about the reference point to the
+/// dish moment q A L cm (x_A x n), exactly.
+struct DishPanel {
+    SimTK::Vec3 p_AP{0};   // centroid r_i, aero frame, m (x = 0)
+    double area = 0;       // A_i, m^2
+    SimTK::Vec3 w_A{0};    // moment weight w_i, aero frame, m^2
+};
+/// The rings x sectors equal-area panels of a dish element (annuli of equal
+/// area, each cut into equal sectors, the first sector centred at +y_A).
+/// rings = sectors = 1: one panel, the whole disc at the reference point,
+/// w = 0 (the moment is then applied as a torque: calcElementLoad).
+std::vector<DishPanel> makeDishPanels(const model::AeroSpec& a);
+/// Force (N, site frame, at the panel centroid) of one panel of a dish with
+/// more than one panel, for the relative air velocity v (site frame) at the
+/// centroid. Allocates nothing.
+SimTK::Vec3 calcDishPanelForce(const model::AeroSpec& a, const DishPanel& panel, const SimTK::Rotation& R_GA,
+                               const SimTK::Vec3& v, double rho);
+
 /// Cross-flow drag (N, site frame) of a member segment from p0 to p1 for the
 /// relative air velocity v at its midpoint; half acts on each end node.
 SimTK::Vec3 calcMemberSegmentForce(const model::AeroSpec& a, const SimTK::Vec3& p0, const SimTK::Vec3& p1,
@@ -73,19 +100,42 @@ public:
     /// Total aerodynamic force (site frame) at a state realized to Velocity.
     SimTK::Vec3 totalForce(const SimTK::State& s) const;
 
+    /// The loaded bodies, in model order: each link with a dish, bluff or
+    /// drag element (its name), each beam with a member element (its name).
+    const std::vector<std::string>& loadGroups() const { return groupNames_; }
+    /// Per load group, the total aerodynamic force (N, site frame) and its
+    /// moment (N m, site frame) about the group's reference point: the link
+    /// frame origin, or a beam's first node. `force` and `moment` hold
+    /// loadGroups().size() values each. State realized to Velocity; zero
+    /// without wind. Allocates nothing.
+    void calcGroupLoads(const SimTK::State& s, SimTK::Vec3* force, SimTK::Vec3* moment) const;
+
 private:
     struct Element {
         const model::AeroSpec* spec;
         SimTK::MobilizedBodyIndex body;
         SimTK::Transform X_BA;
         const model::BeamLayout* beam = nullptr;
+        std::vector<DishPanel> panels;        // dish with more than one panel, else empty
+        std::vector<SimTK::Vec3> p_BP;        // their centroids on the body, body frame
+        int group = 0;
+    };
+    struct Group {
+        SimTK::MobilizedBodyIndex body;
+        SimTK::Vec3 p_BR{0};                  // reference point on the body, body frame
     };
     void addElements();
+    /// Calls point(body, station p_B, p_G, force) for every point force and
+    /// torque(body, torque) for every torque, with the element's group.
+    template <class Point, class Torque>
+    void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque) const;
     const model::BuiltSystem& sys_;
     std::shared_ptr<const WindField> fixedWind_;  // the one-wind constructor's
     AeroInput fixed_;
     AeroInputSource source_;
     std::vector<Element> elements_;
+    std::vector<Group> groups_;
+    std::vector<std::string> groupNames_;
 };
 
 }  // namespace boresight::wind

@@ -5,7 +5,9 @@
 // and given station velocities, as loads at a list of stations.
 //
 // Stations: one per link element (dish, bluff, drag) at the reference point
-// of its aero frame, carrying the element's force and moment; one per node of
+// of its aero frame, carrying the element's force and moment (a dish with
+// panels: the resultant of its panel forces about that point, the body being
+// rigid; each panel with the wind at its centroid); one per node of
 // every member (beam) element, carrying half the drag of each adjacent
 // segment (moment 0). Per station six load components, site frame G:
 // fx fy fz (N, at the station) and mx my mz (N m).
@@ -28,6 +30,8 @@ public:
         SimTK::Vec3 p_BS{0};              // on the body, body frame
         SimTK::Vec3 p_GS{0};              // at the frozen pose, site frame
         bool moment = false;              // its moment components can be nonzero (dish, bluff)
+        double leverArm = 0;              // largest distance of its load points from it (dish panels), m
+        int group = 0;                    // its index in loadGroups()
     };
 
     /// The geometry of `s` (realized to Position) is frozen. InputError for an
@@ -39,27 +43,41 @@ public:
 
     /// The loads at time t into `loads` (numLoads() values, fx fy fz mx my mz
     /// per station). `stationVelocity` (one per station, site frame; null =
-    /// all at rest) is subtracted from the wind if settings.relativeVelocity.
+    /// all at rest) is subtracted from the wind if settings.relativeVelocity;
+    /// with `stationAngularVelocity` (one per station, rad/s, site frame; null
+    /// = none) a dish panel at r from its station moves with v + w x r.
     /// Allocates nothing.
     void calcLoads(const WindField& wind, double t, const AeroSettings& settings,
-                   const SimTK::Vec3* stationVelocity, double* loads) const;
+                   const SimTK::Vec3* stationVelocity, double* loads,
+                   const SimTK::Vec3* stationAngularVelocity = nullptr) const;
     /// The points the wind is sampled at (site frame): the reference point of
-    /// every link element, the midpoint of every member segment.
+    /// every link element (every panel centroid of a dish with panels), the
+    /// midpoint of every member segment.
     const std::vector<SimTK::Vec3>& windPoints() const { return windPoints_; }
+    /// The loaded bodies, as AeroForce::loadGroups (links, beams, model order).
+    const std::vector<std::string>& loadGroups() const { return groupNames_; }
+    /// Per load group, from station loads (numLoads() values): fx fy fz (N)
+    /// and mx my mz (N m, about the group's reference point: the link frame
+    /// origin or a beam's first node, at the frozen pose), site frame, into
+    /// `groupLoads` (6 per group). Allocates nothing.
+    void calcGroupLoads(const double* loads, double* groupLoads) const;
     /// The loads for the wind at windPoints() (one velocity per point, e.g.
     /// from WindField::makeSampler(windPoints())). Allocates nothing.
     void calcLoadsFromWind(const SimTK::Vec3* windAtPoints, const AeroSettings& settings,
-                           const SimTK::Vec3* stationVelocity, double* loads) const;
+                           const SimTK::Vec3* stationVelocity, double* loads,
+                           const SimTK::Vec3* stationAngularVelocity = nullptr) const;
     /// The same with the mean wind of the field (WindField::meanVelocity).
     void calcMeanLoads(const WindField& wind, const AeroSettings& settings, const SimTK::Vec3* stationVelocity,
-                       double* loads) const;
+                       double* loads, const SimTK::Vec3* stationAngularVelocity = nullptr) const;
 
 private:
     struct LinkElement {
         const model::AeroSpec* spec;
         int station;
         SimTK::Rotation R_GA;
-        int windPoint;
+        int windPoint;                    // the first of its wind points (one per panel)
+        std::vector<DishPanel> panels;    // dish with more than one panel, else empty
+        std::vector<SimTK::Vec3> d_G;     // panel centroids from the station, site frame
     };
     struct Segment {
         const model::AeroSpec* spec;
@@ -68,8 +86,10 @@ private:
     };
     template <class WindAt>
     void calc(const WindAt& windAt, const AeroSettings& settings, const SimTK::Vec3* stationVelocity,
-              double* loads) const;
+              const SimTK::Vec3* stationAngularVelocity, double* loads) const;
     std::vector<Station> stations_;
+    std::vector<std::string> groupNames_;
+    std::vector<SimTK::Vec3> groupRef_;   // reference point of each group, site frame
     std::vector<SimTK::Vec3> windPoints_;
     std::vector<LinkElement> links_;
     std::vector<Segment> segments_;

@@ -1105,8 +1105,21 @@ private:
             if (a.dragCoefficient < 0) xml::fail(doc_, el, "cd must be >= 0");
             return a;
         }
-        xml::checkAttributes(doc_, el, {"link", "model", "area", "length"});
+        if (a.kind == AeroKind::Dish) xml::checkAttributes(doc_, el, {"link", "model", "area", "length", "rings", "sectors"});
+        else xml::checkAttributes(doc_, el, {"link", "model", "area", "length"});
         xml::checkChildren(doc_, el, {"origin", "coefficients"});
+        if (a.kind == AeroKind::Dish) {
+            a.rings = xml::optInt(doc_, el, "rings", 1);
+            a.sectors = xml::optInt(doc_, el, "sectors", 1);
+            if (a.rings < 1 || a.rings > kMaxDishRings)
+                xml::failAttr(doc_, el, "rings", "rings must be 1 to " + std::to_string(kMaxDishRings) + ", got " + std::to_string(a.rings));
+            if (a.sectors < 1 || a.sectors > kMaxDishSectors)
+                xml::failAttr(doc_, el, "sectors", "sectors must be 1 to " + std::to_string(kMaxDishSectors) + ", got " + std::to_string(a.sectors));
+            if ((a.rings > 1 || a.sectors > 1) && a.sectors < 3)
+                xml::failAttr(doc_, el, "sectors",
+                              "sectors must be at least 3 when the dish has more than one panel (the panels must span the aperture "
+                              "so that they carry the moment), got " + std::to_string(a.sectors));
+        }
         a.link = xml::requireString(doc_, el, "link");
         if (!linkEls_.count(a.link)) xml::fail(doc_, el, "unknown link '" + a.link + "'");
         a.area = xml::requireNumber(doc_, el, "area");

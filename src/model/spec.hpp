@@ -171,6 +171,10 @@ enum class AeroKind {
     Drag     // isotropic drag along the relative wind (lattices, compact blocks in any orientation)
 };
 
+/// Largest dish panel layout (rings x sectors, bs:aero).
+inline constexpr int kMaxDishRings = 32;
+inline constexpr int kMaxDishSectors = 128;
+
 struct AeroSpec {
     AeroKind kind = AeroKind::Bluff;
     std::string link;                // Dish/Bluff: the link
@@ -183,6 +187,10 @@ struct AeroSpec {
     // Bluff: c[0..5] = cx, cy, cz, cmx, cmy, cmz in the aero frame.
     std::vector<std::vector<double>> c;
     double width = 0, dragCoefficient = 0;  // Member: projected width (m) and cross-flow Cd; Drag: Cd
+    // Dish: panel layout (docs/wind-loads.md, "Panels"): `rings` equal-area
+    // annuli of the aperture disc, each cut into `sectors` equal sectors.
+    // rings = sectors = 1: the whole dish loaded at its reference point.
+    int rings = 1, sectors = 1;
     int line = 0;
 };
 
