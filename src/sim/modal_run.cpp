@@ -22,18 +22,24 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Largest station speed (m/s) of a unit generalized speed j, from the force
-/// columns of the station inputs (B = J^T, so the station velocity is B^T u).
-double stationSpeed(const Eigen::MatrixXd& B, int firstInput, int stations, int j) {
+/// Largest speed (m/s) of a load point of the stations for a unit generalized
+/// speed j, from the station inputs' columns (B = J^T, so the station's
+/// velocity and angular velocity are B^T u): |v| + |w| times the station's
+/// lever arm (dish panels).
+double stationSpeed(const Eigen::MatrixXd& B, int firstInput, const std::vector<wind::FrozenAeroLoads::Station>& st,
+                    int j) {
     double best = 0;
-    for (int s = 0; s < stations; ++s)
-        best = std::max(best, B.block(j, firstInput + 6 * s, 1, 3).norm());
+    for (std::size_t s = 0; s < st.size(); ++s) {
+        const int c = firstInput + 6 * static_cast<int>(s);
+        best = std::max(best, B.block(j, c, 1, 3).norm() + B.block(j, c + 3, 1, 3).norm() * st[s].leverArm);
+    }
     return best;
 }
 
 /// The linearised aerodynamic damping of the mean wind: D_aero = -d f / d u
-/// with f = B_w L(w_mean - v_S), v_S = B_w,force^T u, by central differences
-/// of the frozen-geometry loads (the formulas of the nonlinear force element).
+/// with f = B_w L(w_mean - v_P), v_P = v_S + w_S x r at every load point
+/// (v_S, w_S = the station's rows of B^T u), by central differences of the
+/// frozen-geometry loads (the formulas of the nonlinear force element).
 Eigen::MatrixXd aeroDamping(const wind::FrozenAeroLoads& aero, const wind::WindField& wind,
                             const wind::AeroSettings& settings, const Eigen::MatrixXd& B, int firstInput) {
     const int nu = static_cast<int>(B.rows());
@@ -42,17 +48,20 @@ Eigen::MatrixXd aeroDamping(const wind::FrozenAeroLoads& aero, const wind::WindF
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(nu, nu);
     if (!settings.relativeVelocity || ns == 0) return D;
     const Eigen::MatrixXd Bw = B.middleCols(firstInput, nl);
-    std::vector<SimTK::Vec3> vel(static_cast<std::size_t>(ns));
+    std::vector<SimTK::Vec3> vel(static_cast<std::size_t>(ns)), omega(static_cast<std::size_t>(ns));
     Eigen::VectorXd Lp(nl), Lm(nl);
     constexpr double kStationSpeedStep = 1e-3;   // m/s: small against any wind, large against rounding
     for (int j = 0; j < nu; ++j) {
-        const double speed = stationSpeed(B, firstInput, ns, j);
+        const double speed = stationSpeed(B, firstInput, aero.stations(), j);
         if (!(speed > 0)) continue;
         const double h = kStationSpeedStep / speed;
         for (int sign : {1, -1}) {
             for (int s = 0; s < ns; ++s)
-                for (int i = 0; i < 3; ++i) vel[static_cast<std::size_t>(s)][i] = sign * h * B(j, firstInput + 6 * s + i);
-            aero.calcMeanLoads(wind, settings, vel.data(), sign > 0 ? Lp.data() : Lm.data());
+                for (int i = 0; i < 3; ++i) {
+                    vel[static_cast<std::size_t>(s)][i] = sign * h * B(j, firstInput + 6 * s + i);
+                    omega[static_cast<std::size_t>(s)][i] = sign * h * B(j, firstInput + 6 * s + 3 + i);
+                }
+            aero.calcMeanLoads(wind, settings, vel.data(), sign > 0 ? Lp.data() : Lm.data(), omega.data());
         }
         D.col(j) = -Bw * ((Lp - Lm) / (2 * h));
     }
@@ -332,9 +341,13 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress,
     Eigen::VectorXd loads(nLoads);
     std::unique_ptr<wind::WindSampler> sampler;
     std::vector<SimTK::Vec3> windAtPoints;
+    // The recorded loads per body (at the output samples, the wind at t).
+    Eigen::VectorXd recordLoads(nLoads);
+    std::vector<double> groupLoads;
     if (mm.aero) {
         sampler = p.wind->field->makeSampler(mm.aero->windPoints());
         windAtPoints.resize(mm.aero->windPoints().size());
+        groupLoads.resize(6 * mm.aero->loadGroups().size());
     }
     // Frames: q = q0 + N(q0) p at the frozen configuration (as linear::perturbPositions).
     const SimTK::Vector& qEq = mm.eq.state.getQ();
@@ -390,6 +403,12 @@ RunResult simulateModal(const PreparedCase& p, const ProgressCallback& progress,
         std::string why;
         if (!y.allFinite()) why = "the modal state is not finite";
         else why = RunRecorder::runawayReason(v);
+        if (nLoads > 0 && (recorder.wantsChannels(k) || !why.empty())) {
+            sampler->sample(t, windAtPoints.data());
+            mm.aero->calcLoadsFromWind(windAtPoints.data(), p.wind->aero, nullptr, recordLoads.data());
+            mm.aero->calcGroupLoads(recordLoads.data(), groupLoads.data());
+            v.aeroLoads = groupLoads.data();
+        }
         recorder.record(k, v, !why.empty());
         if (splitter && why.empty() && t >= p.spec.settlingS - 1e-9 * T) {
             // The channels exactly as the recorder forms them.

@@ -21,13 +21,53 @@ constexpr std::size_t kChannels = 19;
 
 }  // namespace
 
+SimTK::Vec3 windReferencePointOf(const model::BuiltSystem& sys) {
+    const model::ModelSpec& spec = sys.spec();
+    const model::AeroSpec* ref = nullptr;
+    for (const model::AeroSpec& a : spec.aero)
+        if (a.kind == model::AeroKind::Dish) {
+            ref = &a;
+            break;
+        }
+    if (!ref)
+        for (const model::AeroSpec& a : spec.aero)
+            if (a.kind != model::AeroKind::Member) {
+                ref = &a;
+                break;
+            }
+    SimTK::State s0 = sys.defaultState();   // a copy: the default state is shared between runs
+    sys.system.realize(s0, SimTK::Stage::Position);
+    if (ref) return (sys.matter.getMobilizedBody(sys.linkBodies.at(ref->link)).getBodyTransform(s0) * ref->X_LA).p();
+    return SimTK::Vec3(0);
+}
+
 RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
     : p_(p), pointingModel_(p.telescope->pointingModel()), outputEvery_(p.outputEvery), frameEvery_(p.frameEvery) {
     const double fs = 1.0 / p.samplePeriod();
     Recording& rec = result_.recording;
     rec.names = kChannelNames;
     rec.units = kChannelUnits;
-    rec.channels.assign(kChannels, {});
+    baseChannels_ = kChannels;
+    if (p.wind && !p.model->aero.empty()) {
+        // The wind at the reference point and the loads of every loaded body.
+        const model::BuiltSystem& sys = p.telescope->built();
+        wind_ = p.wind->field.get();
+        windPoint_ = windReferencePointOf(sys);
+        aeroInput_.wind = wind_;
+        aeroInput_.settings = p.wind->aero;
+        aeroLoads_ = std::make_unique<wind::AeroForce>(sys, [this](const SimTK::State&) { return &aeroInput_; });
+        aeroGroups_ = aeroLoads_->loadGroups();
+        groupForce_.assign(aeroGroups_.size(), SimTK::Vec3(0));
+        groupMoment_.assign(aeroGroups_.size(), SimTK::Vec3(0));
+        for (const char* n : {"wind_speed", "wind_from_az", "wind_w"}) rec.names.push_back(n);
+        for (const char* u : {"m/s", "rad", "m/s"}) rec.units.push_back(u);
+        for (const std::string& g : aeroGroups_)
+            for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) {
+                rec.names.push_back("aero_" + g + "_" + c);
+                rec.units.push_back(c[0] == 'f' ? "N" : "N m");
+            }
+    }
+    rec.channels.assign(rec.names.size(), {});
     const std::size_t n = static_cast<std::size_t>(std::max(0.0, p.spec.durationS - p.spec.settlingS) * fs) + 2;
     statT_.reserve(n);
     for (auto& v : statX_) v.reserve(n);
@@ -92,7 +132,33 @@ void RunRecorder::record(long k, const SampleValues& v, bool diverged) {
                                         v.pe.el - ctrlEl,
                                         v.pe.xel - model.xel,
                                         v.pe.el - model.el};
-        for (std::size_t i = 0; i < kChannels; ++i) result_.recording.channels[i].push_back(vals[i]);
+        std::vector<std::vector<double>>& ch = result_.recording.channels;
+        for (std::size_t i = 0; i < kChannels; ++i) ch[i].push_back(vals[i]);
+        if (wind_) recordWind(v, ch);
+    }
+}
+
+void RunRecorder::recordWind(const SampleValues& v, std::vector<std::vector<double>>& ch) {
+    std::size_t c = baseChannels_;
+    const SimTK::Vec3 w = wind_->velocity(windPoint_, v.t);
+    ch[c++].push_back(std::hypot(w[0], w[1]));
+    ch[c++].push_back(std::atan2(-w[1], -w[0]));   // where the horizontal wind comes from
+    ch[c++].push_back(w[2]);
+    const std::size_t n = aeroGroups_.size();
+    if (v.state) {
+        aeroLoads_->calcGroupLoads(*v.state, groupForce_.data(), groupMoment_.data());
+    } else if (v.aeroLoads) {
+        for (std::size_t g = 0; g < n; ++g)
+            for (int i = 0; i < 3; ++i) {
+                groupForce_[g][i] = v.aeroLoads[6 * g + i];
+                groupMoment_[g][i] = v.aeroLoads[6 * g + 3 + i];
+            }
+    } else {
+        for (std::size_t g = 0; g < n; ++g) groupForce_[g] = groupMoment_[g] = SimTK::Vec3(NAN);
+    }
+    for (std::size_t g = 0; g < n; ++g) {
+        for (int i = 0; i < 3; ++i) ch[c++].push_back(groupForce_[g][i]);
+        for (int i = 0; i < 3; ++i) ch[c++].push_back(groupMoment_[g][i]);
     }
 }
 

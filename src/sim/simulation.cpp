@@ -112,6 +112,7 @@ struct Run::Impl {
         const model::DriveInfo& dEl = sys.requireDrive("el");
         SampleValues v;
         v.t = s.getTime();
+        v.state = &s;   // for the aerodynamic load channels
         v.cmd = cmd;
         v.encoder = {sys.encoderAngle(s, dAz), sys.encoderAngle(s, dEl)};
         std::string why = describeNonFinite(sys, s);

@@ -131,6 +131,27 @@ TEST(ModalRun, ReferenceModelWindStatisticsWithinThreePercent) {
     }
 }
 
+TEST(ModalRun, ReferenceModelWithDishPanelsWindStatisticsWithinThreePercent) {
+    // The dishes loaded at panels (docs/wind-loads.md, "Panels"): the modal
+    // solver linearises the damping of every panel's v + w x r about the mean
+    // wind, the nonlinear one applies the panel loads as they are.
+    boresight::testing::TempDir dir;
+    const fs::path p = dir.write(
+        "wind.yaml", "name: wind-modal-panels\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+                         "\noverrides: ['bs:aero[bus]@rings=4', 'bs:aero[bus]@sectors=8', 'bs:aero[m2_unit]@rings=1', "
+                         "'bs:aero[m2_unit]@sectors=4']\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 120\n"
+                         "settling_s: 20\nseed: 1\noutput: {frames_hz: 0}\n"
+                         "wind: {source: synthetic, speed_ms: 9, spectrum: kaimal, angle_of_attack_deg: 0}\n");
+    const sim::VerifyReport r = sim::verifySolvers(sim::loadCase(p.string()), kWindStatistics);
+    for (const sim::VerifyRow& row : r.rows) {
+        if (!row.checked) continue;
+        EXPECT_TRUE(row.pass) << row.quantity << " " << row.axis << " " << row.statistic << ": nonlinear "
+                              << units::radToArcsec(row.nonlinear) << "\", modal " << units::radToArcsec(row.modal)
+                              << "\" (" << 100 * row.relative << " %)";
+    }
+    EXPECT_TRUE(r.pass) << sim::verifyTable(r);
+}
+
 TEST(ModalRun, IsDeterministicAndWritesTheRunDirectoryLayout) {
     boresight::testing::TempDir dir;
     const sim::CaseSpec c = miniCase(dir, "solver: modal\nmodal: {cutoff_hz: 25}\n");
