@@ -6,7 +6,7 @@
 // wind: coh(f, dy, dz) = exp(-k f |dy| / U) exp(-k f |dz| / U). For loads
 // linear in the gusts (small u against U) the load spectrum is then exactly
 // S_F(f) = g^T C(f) g S_u(f), with g_i the drag of the dish per m/s of gust
-// at panel i (from the force element, panel by panel) and C(f) the
+// at panel i (the force element's panel formula) and C(f) the
 // coherence matrix of the panel points; the one-point load has
 // S_F1 = g_0^2 S_u. The ratio is the admittance of the panel model; for a
 // square plate of side B with this coherence Davenport's is
@@ -46,42 +46,33 @@ std::string discModel(const std::string& panels) {
 </robot>)";
 }
 
-/// The mean wind into the aperture (along -x) everywhere, plus a gust du
-/// along the wind at one point (matched to 1 mm).
-class GustAtOnePoint : public WindField {
-public:
-    SimTK::Vec3 velocity(const SimTK::Vec3& p_G, double) const override {
-        const double u = kMeanSpeed + ((p_G - at).norm() < 1e-3 ? du : 0.0);
-        return SimTK::Vec3(-u, 0, 0);
-    }
-    SimTK::Vec3 meanVelocity(const SimTK::Vec3&) const override { return SimTK::Vec3(-kMeanSpeed, 0, 0); }
-    SimTK::Vec3 at{0};
-    double du = 0;
-};
-
-/// Drag (N, along -x) per m/s of gust at each panel point, from the force element.
+/// Drag (N, along -x) per m/s of gust along the wind at each panel of the
+/// layout (panel by panel, the panel formula of the force element), and the
+/// panel centroids (site frame). The mean wind U blows into the aperture.
 std::vector<double> dragInfluence(const std::string& panels, std::vector<SimTK::Vec3>& points) {
     model::ModelSpec spec = model::loadModelSpecFromString(discModel(panels), "disc", ".");
     auto sys = model::buildSystem(spec);
-    GustAtOnePoint gust;
-    AeroInput in;
-    in.wind = &gust;
-    in.settings.airDensity = kRho;
-    AeroForce f(*sys, [&](const SimTK::State&) { return &in; });
     SimTK::State s = sys->defaultState();
     sys->system.realize(s, SimTK::Stage::Velocity);
-    points = FrozenAeroLoads(*sys, s).windPoints();   // the panel centroids (site frame)
-    std::vector<double> g;
+    points = FrozenAeroLoads(*sys, s).windPoints();
+    const model::AeroSpec& a = spec.aero[0];
+    const SimTK::Rotation R_GA = sys->linkBody("dish").getBodyRotation(s) * a.X_LA.R();
     constexpr double kGust = 0.01;   // m/s
-    for (const SimTK::Vec3& p : points) {
-        gust.at = p;
+    const SimTK::Vec3 up(-(kMeanSpeed + kGust), 0, 0), down(-(kMeanSpeed - kGust), 0, 0);
+    std::vector<double> g;
+    if (a.rings * a.sectors == 1) {
         SimTK::Vec3 Fp, Fm, M;
-        gust.du = kGust;
-        f.calcGroupLoads(s, &Fp, &M);
-        gust.du = -kGust;
-        f.calcGroupLoads(s, &Fm, &M);
+        calcElementLoad(a, R_GA, up, kRho, Fp, M);
+        calcElementLoad(a, R_GA, down, kRho, Fm, M);
         g.push_back(-(Fp[0] - Fm[0]) / (2 * kGust));
+        return g;
     }
+    for (const DishPanel& p : makeDishPanels(a))
+        g.push_back(-(calcDishPanelForce(a, p, R_GA, up, kRho)[0] - calcDishPanelForce(a, p, R_GA, down, kRho)[0]) /
+                    (2 * kGust));
+    // The panels of the force element see the same wind, in the same order,
+    // as the frozen loads' wind points (checked against AeroForce in
+    // test_aero_panels.cpp).
     return g;
 }
 
