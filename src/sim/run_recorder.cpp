@@ -53,9 +53,11 @@ RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
         const model::BuiltSystem& sys = p.telescope->built();
         wind_ = p.wind->field.get();
         windPoint_ = windReferencePointOf(sys);
-        aeroInput_.wind = wind_;
-        aeroInput_.settings = p.wind->aero;
-        aeroLoads_ = std::make_unique<wind::AeroForce>(sys, [this](const SimTK::State&) { return &aeroInput_; });
+        aeroInput_ = std::make_unique<wind::AeroInput>();
+        aeroInput_->wind = wind_;
+        aeroInput_->settings = p.wind->aero;
+        const wind::AeroInput* in = aeroInput_.get();   // stays put if the recorder is moved
+        aeroLoads_ = std::make_unique<wind::AeroForce>(sys, [in](const SimTK::State&) { return in; });
         aeroGroups_ = aeroLoads_->loadGroups();
         groupForce_.assign(aeroGroups_.size(), SimTK::Vec3(0));
         groupMoment_.assign(aeroGroups_.size(), SimTK::Vec3(0));

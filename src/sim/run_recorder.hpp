@@ -86,7 +86,7 @@ private:
     std::size_t baseChannels_ = 0;
     const wind::WindField* wind_ = nullptr;          // wind cases
     SimTK::Vec3 windPoint_{0};
-    wind::AeroInput aeroInput_;
+    std::unique_ptr<wind::AeroInput> aeroInput_;
     std::unique_ptr<wind::AeroForce> aeroLoads_;    // evaluates the loads at a state (not in the system)
     std::vector<std::string> aeroGroups_;
     std::vector<SimTK::Vec3> groupForce_, groupMoment_;
