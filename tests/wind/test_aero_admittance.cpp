@@ -13,7 +13,9 @@
 // chi^2 = J(eta)^2, J(eta) = 2 / eta^2 (eta - 1 + exp(-eta)), eta = k f B / U
 // (A. G. Davenport, "The application of statistical concepts to the wind
 // loading of structures", Proc. ICE 19, 1961). The disc is compared with the
-// square of the same area (their admittances differ by about 2 % here).
+// square of the same area (at 0.5 Hz, where the panels resolve the
+// coherence, the two differ by 1.4 %; at 3 Hz the 24 x 96 panels give 17 %
+// more than Davenport: the panel spacing against U / (k f) = 0.8 m).
 #include <gtest/gtest.h>
 
 #include <cmath>
