@@ -72,8 +72,7 @@ int main(int argc, char** argv) {
         const double tReduce = bench::seconds(t0);
         const auto t1 = std::chrono::steady_clock::now();
         const model::SuperelementRealisation real =
-            model::realiseSuperelement(r, 0.01, SimTK::MassProperties(0, SimTK::Vec3(0), SimTK::Inertia(0)), true,
-                                       "bench", "grid");
+            model::realiseSuperelement(r, 0.01, "bench", "grid");
         const double tRealise = bench::seconds(t1);
         std::cout << "grid " << nx << " x " << ny << " = " << r.feNodes << " nodes, " << r.feDofs << " DOF, "
                   << se.beams.size() << " elements, " << m << " modes (" << real.frequenciesHz(0) << " .. "
