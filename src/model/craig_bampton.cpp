@@ -29,7 +29,12 @@ constexpr int kDenseLimit = 600;          // interior DOF up to which the dense 
 constexpr double kSymmetryTol = 1e-8;     // relative to the largest entry
 constexpr double kFloatingTol = 1e-6;     // |K[:, rigid]| relative to the largest entry
 constexpr double kRigidMassTol = 1e-3;    // rigid-body structure of M_rr, relative
-constexpr double kCoupledTol = 1e-12;     // participation below which a coordinate counts as uncoupled, relative
+// Participation c_j (the fraction of a coordinate's unit modal mass that moves
+// with the rigid body) below which it counts as uncoupled: its coupling is
+// dropped (the modal mass is off by at most this, the gravity load by sqrt of
+// it), so that no chain hinge moves its bodies more than 1/sqrt(c_j) = 1e4
+// times the deformation it stands for.
+constexpr double kCoupledTol = 1e-8;
 constexpr double kGroundModeMass = 1e-6;  // token mass of an uncoupled coordinate's ground slider, relative to the body
 
 std::atomic<int> gReductions{0};
@@ -409,7 +414,7 @@ SuperelementRealisation realiseSuperelement(const ReducedSuperelement& r, double
     }
     const Eigen::MatrixXd L = Lxi * Q;
     int nc = 0;   // coupled coordinates
-    while (nc < nm && nc < 6 && cj(nc) > kCoupledTol * cj(0)) ++nc;
+    while (nc < nm && nc < 6 && cj(nc) > kCoupledTol) ++nc;
     if (!(cj(0) < 1))
         throw InputError(file, w, "the mass matrix is not positive definite: the internal modes carry more than "
                                   "the whole body's rigid mass (largest participation " + std::to_string(cj(0)) + ")");
