@@ -9,6 +9,22 @@ namespace boresight::wind {
 
 using SimTK::Vec3;
 
+namespace {
+
+/// Dish geometry for the air moving along `dir` (unit, site frame): the dish
+/// axis x (x of the aero frame), the unit part n of dir normal to it (zero
+/// when the wind is along the axis), and the angle theta between -dir and x.
+double calcDishAngle(const SimTK::Rotation& R_GA, const Vec3& dir, Vec3& x, Vec3& n) {
+    x = R_GA.col(0).asVec3();
+    const double cosTheta = std::max(-1.0, std::min(1.0, -(~dir * x)));
+    n = dir - (~dir * x) * x;
+    const double nn = n.norm();
+    n = nn > 1e-12 ? n / nn : Vec3(0);
+    return std::acos(cosTheta);
+}
+
+}  // namespace
+
 std::vector<double> interpolateCoefficients(const model::AeroSpec& a, double angle) {
     std::vector<double> out(a.c.size());
     interpolateCoefficients(a, angle, out.data());
@@ -79,12 +95,8 @@ Vec3 calcDishPanelForce(const model::AeroSpec& a, const DishPanel& panel, const 
     if (!(speed > 1e-9)) return Vec3(0);
     const double q = 0.5 * rho * speed * speed;
     const Vec3 dir = v / speed;
-    const Vec3 x = R_GA.col(0).asVec3();
-    const double cosTheta = std::max(-1.0, std::min(1.0, -(~dir * x)));
-    const double theta = std::acos(cosTheta);
-    Vec3 n = dir - (~dir * x) * x;
-    const double nn = n.norm();
-    n = nn > 1e-12 ? n / nn : Vec3(0);
+    Vec3 x, n;
+    const double theta = calcDishAngle(R_GA, dir, x, n);
     double c[kMaxAeroCoefficients];
     interpolateCoefficients(a, theta, c);
     const Vec3 w = R_GA * panel.w_A;
@@ -102,12 +114,8 @@ void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, cons
     if (a.kind == model::AeroKind::Drag) {
         force = q * a.area * a.dragCoefficient * dir;
     } else if (a.kind == model::AeroKind::Dish) {
-        const Vec3 x = R_GA.col(0).asVec3();
-        const double cosTheta = std::max(-1.0, std::min(1.0, -(~dir * x)));
-        const double theta = std::acos(cosTheta);
-        Vec3 n = dir - (~dir * x) * x;
-        const double nn = n.norm();
-        n = nn > 1e-12 ? n / nn : Vec3(0);
+        Vec3 x, n;
+        const double theta = calcDishAngle(R_GA, dir, x, n);
         double c[kMaxAeroCoefficients];
         interpolateCoefficients(a, theta, c);
         force = q * a.area * (c[0] * x + c[1] * n);

@@ -1,4 +1,5 @@
 #include "wind/coherent_field.hpp"
+#include "wind/wind_synth.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
@@ -21,15 +22,6 @@ namespace {
 // the components are generated independently (no Cholesky): e^-27.6 = 1e-12.
 constexpr double kNegligibleCoherenceExponent = 27.6;
 constexpr double kCoincidentM = 1e-6;  // points closer than this are the same point
-
-std::size_t nextSmooth(std::size_t n) {
-    for (std::size_t m = n;; ++m) {
-        std::size_t r = m;
-        for (std::size_t p : {2, 3, 5})
-            while (r % p == 0) r /= p;
-        if (r == 1) return m;
-    }
-}
 
 }  // namespace
 

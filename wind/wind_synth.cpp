@@ -47,6 +47,8 @@ double davenport(double sigma, double L, double V, double f) {
     return sigma * sigma * (2.0 / 3.0) * x * x / std::pow(1.0 + x * x, 4.0 / 3.0) / f;
 }
 
+}  // namespace
+
 std::size_t nextSmooth(std::size_t n) {
     for (std::size_t m = n;; ++m) {
         std::size_t r = m;
@@ -55,8 +57,6 @@ std::size_t nextSmooth(std::size_t n) {
         if (r == 1) return m;
     }
 }
-
-}  // namespace
 
 LengthScaleLaw parseLengthScaleLaw(const std::string& text, const std::string& where) {
     const std::string t = lower(text);

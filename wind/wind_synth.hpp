@@ -101,6 +101,10 @@ struct SynthResult {
     std::size_t fftLength = 0;  ///< FFT length M >= samples (2^a 3^b 5^c); frequencies k * rate / M
 };
 
+/// The smallest FFT length >= n whose only prime factors are 2, 3 and 5 (fast
+/// for Eigen's FFT); the synthetic series and the coherent field use it.
+std::size_t nextSmooth(std::size_t n);
+
 /// Generate the series (deterministic for a given seed on any platform: the
 /// phases are (mt19937_64() >> 11) * 2^-53 * 2 pi, drawn for u, then v, then w,
 /// frequency by frequency).
