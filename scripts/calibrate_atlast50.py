@@ -119,15 +119,22 @@ def main():
     ap.add_argument("--boresight", default=os.path.join(ROOT, "build", "boresight"))
     ap.add_argument("--iterations", type=int, default=25)
     ap.add_argument("--tolerance", type=float, default=0.002)
+    ap.add_argument("--model-dir", default=os.path.join(ROOT, "models", "atlast50"),
+                    help="the model folder (models/atlast50, or models/atlast50-lumped); its calibration.json "
+                         "'settings' (e.g. bus_model) are kept")
     args = ap.parse_args()
 
-    outdir = os.path.join(ROOT, "models", "atlast50")
+    outdir = args.model_dir
     cal_file = os.path.join(outdir, "calibration.json")
     params = dict(gen_atlast50.DEFAULTS)
+    settings = {}
     if os.path.exists(cal_file):
         with open(cal_file) as fh:
-            params.update(json.load(fh)["parameters"])
-    model = os.path.join(outdir, "atlast50.urdf")
+            old = json.load(fh)
+        settings = old.get("settings", {})
+        params.update(settings)
+        params.update(old["parameters"])
+    model = os.path.join(outdir, gen_atlast50.model_name(outdir) + ".urdf")
 
     history = []
     for it in range(args.iterations):
@@ -155,6 +162,7 @@ def main():
     result = {
         "comment": "Written by scripts/calibrate_atlast50.py; do not edit by hand. Parameters are the calibrated "
                    "values that gen_atlast50.py reads; 'modes' records the identified modes at EL 90, locked rotor.",
+        "settings": settings,
         "parameters": calibrated,
         "modes": [{"kind": k, "description": DESCRIPTION[k], "target_hz": TARGETS[k][1],
                    "frequency_hz": found[k]["frequency_hz"], "index": found[k]["index"],

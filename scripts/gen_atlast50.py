@@ -54,7 +54,26 @@ DEFAULTS = {
     "m_az_structure": 1.20e6,
     "m_el_bearings": 1.50e5,
     "m_el_structure": 6.50e5,
-    "m_bus": 6.20e5,              # BUS + M1 panels + actuators
+    "m_bus": 6.20e5,              # BUS + M1 panels + actuators (hub included)
+    # The backup structure: "flexible" (an inline Craig-Bampton superelement of
+    # radial ribs and hoops on the central hub, with the M1 surface points as
+    # its outputs and the best-fit paraboloid in the line of sight) or "lumped"
+    # (one rigid body; models/atlast50-lumped).
+    "bus_model": "flexible",
+    "m_bus_hub": 6.0e4,           # central hub (cone, interface ring, mount): the superelement's reference link
+    "bus_ribs": 24,               # radial ribs (15 deg apart: the quadrupod feet at 45 + 90 k sit on ribs)
+    "bus_ring_radii": [3.0, 6.5, 10.0, 13.5, 17.0, 21.0, 25.0],   # hoops; 17.0 = the quadrupod feet's ring
+    "bus_support_radius": 10.0,   # the ring the hub cone carries (one of bus_ring_radii)
+    "bus_hub_depth": 4.0,         # interface node behind the M1 vertex (the hub cone's apex at the mount)
+    "bus_rib_chord_area": 0.02,   # each of a rib truss's two chords [m^2]
+    "bus_rib_depth": [5.0, 4.0, 2.5],   # rib truss depth inner (r < 10) / middle (r < 17) / outer [m]
+    "bus_rib_width": 3.0,         # rib truss width (tangential), laterally braced [m]
+    "bus_hoop_chord_area": 0.008,
+    "bus_hoop_depth": 2.0,
+    "bus_hoop_width": 1.0,
+    "bus_modes": 24,              # fixed-interface modes kept
+    "bus_cutoff_hz": 25.0,        # ... or all below this frequency, the fewer of both
+    "bus_damping_ratio": 0.01,
     "m_m2": 3.0e4,                # M2 mirror, hexapod, housing
     "m_cabin": 1.20e5,            # each Nasmyth cabin with instruments
     # beams
@@ -295,6 +314,11 @@ MATERIALS = {
 # --------------------------------------------------------------------------
 
 
+def model_name(outdir):
+    """The model's name and file stem: its folder's name (atlast50, atlast50-lumped)."""
+    return os.path.basename(os.path.normpath(outdir))
+
+
 def build(p, outdir):
     f1 = p["m1_focal_length"]
     R1 = p["m1_diameter"] / 2.0
@@ -328,9 +352,18 @@ def build(p, outdir):
     # BUS + M1: a paraboloidal shell, COM ~ R^2/(8 f1) in front of the vertex,
     # minus the BUS depth behind the surface.
     bus_com_x = R1 * R1 / (8 * f1) - 2.0
-    links["bus"] = dict(mass=mbus, com=(bus_com_x, 0, 0),
-                        I=(mbus * R1 * R1 / 2 * 0.9, mbus * R1 * R1 / 4 * 0.9 + mbus * 4.0,
-                           mbus * R1 * R1 / 4 * 0.9 + mbus * 4.0))
+    flexible = p["bus_model"] == "flexible"
+    if p["bus_model"] not in ("flexible", "lumped"):
+        raise SystemExit("bus_model must be flexible or lumped, got %r" % p["bus_model"])
+    if flexible:
+        # The hub: a steel cone of about 3 m radius around the beam hole, the
+        # interface ring and the mount; the ribs and hoops are the superelement.
+        mh = p["m_bus_hub"]
+        links["bus"] = dict(mass=mh, com=(-1.0, 0, 0), I=(mh * 9.0 / 2, mh * 9.0 / 4 + mh * 1.0, mh * 9.0 / 4 + mh * 1.0))
+    else:
+        links["bus"] = dict(mass=mbus, com=(bus_com_x, 0, 0),
+                            I=(mbus * R1 * R1 / 2 * 0.9, mbus * R1 * R1 / 4 * 0.9 + mbus * 4.0,
+                               mbus * R1 * R1 / 4 * 0.9 + mbus * 4.0))
     mm2 = p["m_m2"]
     r_m2 = p["m2_diameter"] / 2
     # M2 unit: mirror, hexapod and a support ring at the leg feet; radius of
@@ -371,7 +404,12 @@ def build(p, outdir):
 
     # Counterweight: balance the elevation assembly about the EL axis (first
     # moments in x and z of the E frame both zero).
-    moment = (me * links["el_structure"]["com"][0] + mbus * (xv + bus_com_x) + mm2 * (xv + d + 0.8)
+    bus = bus_fe(p, f1, legs) if flexible else None
+    if flexible:   # the hub link plus the superelement (its mass centre in the BUS frame: x = S z)
+        bus_moment = links["bus"]["mass"] * (xv + links["bus"]["com"][0]) + bus["mass"] * (xv + bus["com_S"][2])
+    else:
+        bus_moment = mbus * (xv + bus_com_x)
+    moment = (me * links["el_structure"]["com"][0] + bus_moment + mm2 * (xv + d + 0.8)
               + 4 * leg_mass * (xv + 0.5 * (legs[0][0][0] + legs[0][1][0])))
     moment_z = me * links["el_structure"]["com"][2]
     cw_x = -11.0
@@ -405,7 +443,7 @@ def build(p, outdir):
     w("     studies (docs/model-format.md); scripts/gen_atlast50.py regenerates its geometry, meshes and")
     w("     calibrated values. Parameters and their sources: models/atlast50/README.md. Frames: site")
     w("     x = azimuth zero, z up; elevation joint angle = elevation (0 horizon, 90 deg zenith). -->")
-    w('<robot name="atlast50" xmlns:bs="https://boresight.dev/urdf">')
+    w('<robot name="%s" xmlns:bs="https://boresight.dev/urdf">' % model_name(outdir))
 
     def material(name):
         r, g, bb = MATERIALS[name]
@@ -463,6 +501,9 @@ def build(p, outdir):
       % (leg_area, leg_Iy, leg_Iz, leg_J))
     w('  <bs:section name="nasmyth_girder" area="%.6g" iy="%.6g" iz="%.6g" j="%.6g" shear_y="0.4" shear_z="0.4"/>'
       % (n_area, n_Iy_vertical, n_Iz_horizontal, n_J))
+
+    if flexible:
+        write_bus_superelement(w, p, bus, legs)
 
     kx, ky, kz = p["bearing_kx"], p["bearing_ky"], p["bearing_kz"]
     zeta = p["structure_damping_ratio"]
@@ -569,8 +610,14 @@ def build(p, outdir):
     w("  <!-- Ritchey-Chretien optics, f1 = %.4g m, m = %.4g, spacing %.6g m, K1 = %.6g, K2 = %.6g." % (f1, m, d, K1, K2))
     w("       Vertex frames: +z along the mirror's axis (M1: towards the sky; M2: towards M1). -->")
     w('  <bs:optics spacing="%.10g">' % d)
-    w('    <m1 link="bus" focal_length="%.10g" conic="%.8g" diameter="%.6g"><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/></m1>'
-      % (f1, K1, p["m1_diameter"]))
+    if flexible:
+        w('    <m1 link="bus" focal_length="%.10g" conic="%.8g" diameter="%.6g"><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>'
+          % (f1, K1, p["m1_diameter"]))
+        w("      <!-- M1 follows the BUS's surface points: best-fit paraboloid (docs/pointing.md, \"Deformed M1\"). -->")
+        w('      <surface superelement="bus" outputs="m1_*" weighting="area"/></m1>')
+    else:
+        w('    <m1 link="bus" focal_length="%.10g" conic="%.8g" diameter="%.6g"><origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/></m1>'
+          % (f1, K1, p["m1_diameter"]))
     w('    <m2 link="m2_unit" conic="%.8g" diameter="%.6g"><origin xyz="0 0 0" rpy="0 -1.5707963267948966 0"/></m2>'
       % (K2, p["m2_diameter"]))
     # M3 frame on the EL structure at the axis centre; z = mirror normal (x+y)/sqrt2.
@@ -588,17 +635,154 @@ def build(p, outdir):
     w("</robot>")
 
     os.makedirs(os.path.join(outdir, "meshes"), exist_ok=True)
-    with open(os.path.join(outdir, "atlast50.urdf"), "w") as fh:
+    with open(os.path.join(outdir, model_name(outdir) + ".urdf"), "w") as fh:
         fh.write("\n".join(out) + "\n")
 
     write_meshes(p, outdir, d, f1, R1, legs, cw_x)
     summary = dict(spacing=d, K1=K1, K2=K2, m2_to_focus=s2, counterweight_mass=m_cw, leg_mass=leg_mass,
                    leg_length=leg_len, nasmyth_girder_mass=n_mass, I_az_estimate=I_az, I_el_estimate=I_el,
                    leg_Iy=leg_Iy, leg_Iz=leg_Iz, nasmyth_Iz=n_Iz_horizontal, counterweight_z=cw_z)
+    if flexible:
+        summary.update(bus_superelement_mass=bus["mass"], bus_chord_steel_mass=bus["steel"],
+                       bus_nonstructural_per_length=bus["added"], bus_superelement_com_x=bus["com_S"][2],
+                       bus_fe_nodes=len(bus["nodes"]) + 1, bus_fe_elements=len(bus["elements"]),
+                       bus_sections={k: dict(zip(("area", "iy", "iz", "j"), v)) for k, v in bus["cards"].items()})
     with open(os.path.join(outdir, "derived.json"), "w") as fh:
         json.dump(summary, fh, indent=2, sort_keys=True)
         fh.write("\n")
     return summary
+
+
+def truss_section(chord_area, depth, width):
+    """Beam properties of a truss girder (engineering estimates, README "The
+    flexible BUS"): two chords of area Ac at depth h carry the bending that
+    moves the surface along the dish axis, Iy = 2 Ac (h/2)^2; the lateral
+    bracing to a width w makes half the chord area effective across it,
+    Iz = Ac w^2 / 4; torsion as a closed box h x w whose four walls are
+    equivalent to a thickness of Ac/4 each (Bredt: J = 4 (h w)^2 t / (2 (h + w)))."""
+    area = 2.0 * chord_area
+    iy = chord_area * depth ** 2 / 2.0
+    iz = chord_area * width ** 2 / 4.0
+    j = 4.0 * (depth * width) ** 2 * (chord_area / 4.0) / (2.0 * (depth + width))   # Bredt, four-chord box
+    return area, iy, iz, j
+
+
+# The hub cone's spokes: steel stiffness, and (nearly) no mass of their own,
+# which is the hub link's (m_bus_hub).
+HUB_CONE_DENSITY = 1.0
+
+
+def bus_fe(p, f1, legs):
+    """The backup structure's FE mesh (in the superelement frame S: z = optical
+    axis, origin at the M1 vertex): nodes on the M1 paraboloid at the rib/hoop
+    crossings (the panel support points), radial ribs and hoops of named truss
+    sections, stiff spokes from the support ring to the interface node (the
+    hub cone's apex at the mount). Returns the mesh, the non-structural mass
+    per length that makes the superelement weigh m_bus - m_bus_hub, and its
+    mass centre (exact for the consistent mass: each element's mass at its
+    midpoint)."""
+    nr = int(p["bus_ribs"])
+    radii = list(p["bus_ring_radii"])
+    m_se = p["m_bus"] - p["m_bus_hub"]
+    ac = p["bus_rib_chord_area"]
+    h_in, h_mid, h_out = p["bus_rib_depth"]
+
+    def z(r):
+        return r * r / (4.0 * f1)
+
+    nodes = {}
+    for a in range(nr):
+        phi = 2.0 * math.pi * a / nr
+        for k, r in enumerate(radii):
+            nodes["n%d_%d" % (a, k)] = (r * math.cos(phi), r * math.sin(phi), z(r))
+    cards = {
+        "bus_rib_inner": truss_section(ac, h_in, p["bus_rib_width"]),
+        "bus_rib_middle": truss_section(ac, h_mid, p["bus_rib_width"]),
+        "bus_rib_outer": truss_section(ac, h_out, p["bus_rib_width"]),
+        "bus_hoop": truss_section(p["bus_hoop_chord_area"], p["bus_hoop_depth"], p["bus_hoop_width"]),
+        # Hub cone spokes: a stiff shell cut into 24 sectors.
+        "bus_hub_spoke": tuple(p.get("bus_spoke_props", (2.0, 5.0, 5.0, 5.0))),
+    }
+    elements = []   # (name, from, to, card)
+    if p["bus_support_radius"] not in radii:
+        raise SystemExit("bus_support_radius %g must be one of bus_ring_radii" % p["bus_support_radius"])
+    ks = radii.index(p["bus_support_radius"])
+    hub = (0.0, 0.0, -p["bus_hub_depth"])
+    for a in range(nr):
+        elements.append(("spoke_%d" % a, "hub", "n%d_%d" % (a, ks), "bus_hub_spoke"))
+        for k in range(1, len(radii)):
+            rmid = 0.5 * (radii[k - 1] + radii[k])
+            card = "bus_rib_inner" if rmid < 10.0 else ("bus_rib_middle" if rmid < 17.0 else "bus_rib_outer")
+            elements.append(("rib_%d_%d" % (a, k), "n%d_%d" % (a, k - 1), "n%d_%d" % (a, k), card))
+        for k in range(len(radii)):
+            elements.append(("hoop_%d_%d" % (a, k), "n%d_%d" % (a, k), "n%d_%d" % ((a + 1) % nr, k), "bus_hoop"))
+    pos = dict(nodes)
+    pos["hub"] = hub
+    steel = 0.0
+    length = 0.0
+    for name, n0, n1, card in elements:
+        L = norm(sub(pos[n1], pos[n0]))
+        if card != "bus_hub_spoke":
+            steel += STEEL["density"] * cards[card][0] * L
+            length += L
+        else:
+            steel += HUB_CONE_DENSITY * cards[card][0] * L
+    added = (m_se - steel) / length
+    if added < 0:
+        raise SystemExit("BUS steel (%.0f t) exceeds m_bus - m_bus_hub (%.0f t)" % (steel / 1e3, m_se / 1e3))
+    first = (0.0, 0.0, 0.0)
+    for name, n0, n1, card in elements:
+        L = norm(sub(pos[n1], pos[n0]))
+        rho = HUB_CONE_DENSITY if card == "bus_hub_spoke" else STEEL["density"]
+        me = (rho * cards[card][0] + (0.0 if card == "bus_hub_spoke" else added)) * L
+        first = add(first, scale(add(pos[n0], pos[n1]), 0.5 * me))
+    return dict(nodes=nodes, hub=hub, elements=elements, cards=cards, added=added, steel=steel, mass=m_se,
+                com_S=scale(first, 1.0 / m_se), radii=radii, nr=nr)
+
+
+def write_bus_superelement(w, p, fe, legs):
+    """The BUS as an inline Craig-Bampton superelement on the hub link "bus"
+    (the mesh of bus_fe), with the M1 surface points as outputs m1_<rib>_<ring>
+    and the quadrupod feet as outputs (the legs themselves are rooted on the hub
+    link: a superelement has one interface)."""
+    nodes, hub, elements, cards, added, steel = fe["nodes"], fe["hub"], fe["elements"], fe["cards"], fe["added"], fe["steel"]
+    m_se, radii, nr = fe["mass"], fe["radii"], fe["nr"]
+    w("  <!-- The backup structure (BUS): radial rib trusses and hoops on the M1 paraboloid, reduced by")
+    w("       Craig-Bampton when the model is loaded (docs/model-format.md, bs:superelement). Sections are")
+    w("       truss estimates (models/atlast50/README.md, \"The flexible BUS\"); the panels, actuators and")
+    w("       secondary steel (%.0f t of the BUS's %.0f t) are the ribs' and hoops' non-structural mass." % ((m_se - steel) / 1e3, m_se / 1e3))
+    w("       What-if: --set 'bs:section[bus_rib_outer]@iy=...' changes every outer rib bay. -->")
+    for card in ("bus_rib_inner", "bus_rib_middle", "bus_rib_outer", "bus_hoop", "bus_hub_spoke"):
+        A, iy, iz, j = cards[card]
+        w('  <bs:section name="%s" area="%.6g" iy="%.6g" iz="%.6g" j="%.6g" shear_y="%s" shear_z="%s"/>'
+          % (card, A, iy, iz, j, "0" if card == "bus_hub_spoke" else "0.3", "0" if card == "bus_hub_spoke" else "0.3"))
+    w('  <bs:material name="bus_hub_cone" young="%.4g" shear="%.4g" density="%.4g"/>   <!-- mass: the hub link -->'
+      % (STEEL["young"], STEEL["shear"], HUB_CONE_DENSITY))
+    w('  <bs:superelement name="bus" link="bus">')
+    w('    <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>   <!-- S: z = optical axis, origin at the M1 vertex -->')
+    w('    <interface node="hub"/>')
+    w('    <modes count="%d" cutoff="%.6g"/>' % (p["bus_modes"], p["bus_cutoff_hz"]))
+    w('    <damping ratio="%.4g"/>' % p["bus_damping_ratio"])
+    w('    <node name="hub" xyz="%s"/>' % fmt(hub))
+    for a in range(nr):
+        for k in range(len(radii)):
+            w('    <node name="n%d_%d" xyz="%s"/>' % (a, k, fmt(nodes["n%d_%d" % (a, k)])))
+    for name, n0, n1, card in elements:
+        extra = "" if card == "bus_hub_spoke" else '<added_mass per_length="%.6g"/>' % added
+        mat = "bus_hub_cone" if card == "bus_hub_spoke" else "structural_steel"
+        w('    <beam name="%s" from="%s" to="%s" up="0 0 1" section="%s" material="%s">%s</beam>'
+          % (name, n0, n1, card, mat, extra))
+    for a in range(nr):
+        for k in range(len(radii)):
+            w('    <output name="m1_%d_%d" node="n%d_%d"/>' % (a, k, a, k))
+    # Quadrupod feet (outputs only: the legs are rooted on the hub link, see README).
+    for i in range(4):
+        # BUS (y, z) = (r sin phi_S, -r cos phi_S): S is the BUS frame turned 90 deg about y.
+        phi = math.degrees(math.atan2(legs[i][0][1], -legs[i][0][2])) % 360.0
+        a = int(round(phi / (360.0 / nr))) % nr
+        k = min(range(len(radii)), key=lambda kk: abs(radii[kk] - p["leg_base_radius"]))
+        w('    <output name="quadrupod_foot_%d" node="n%d_%d"/>' % (i + 1, a, k))
+    w("  </bs:superelement>")
 
 
 def write_meshes(p, outdir, d, f1, R1, legs, cw_x):
@@ -745,9 +929,10 @@ def main():
     if os.path.exists(params_file):
         with open(params_file) as fh:
             cal = json.load(fh)
+        p.update(cal.get("settings", {}))      # model choices kept with the calibration (e.g. bus_model)
         p.update(cal.get("parameters", cal))
     s = build(p, args.out)
-    print("wrote %s (spacing %.4f m, counterweight %.1f t)" % (os.path.join(args.out, "atlast50.urdf"), s["spacing"],
+    print("wrote %s (spacing %.4f m, counterweight %.1f t)" % (os.path.join(args.out, model_name(args.out) + ".urdf"), s["spacing"],
                                                              s["counterweight_mass"] / 1e3))
 
 

@@ -30,12 +30,51 @@ std::string axisWords(const SimTK::Vec3& dir) {
     return ss.str();
 }
 
-/// Dominant motion of the bodies of one part: translation or rotation and its axis.
+/// The elastic motion of the superelements on `part` (velocities set to a
+/// mode shape): "bus elastic: largest at output m1_3_6, along x (site)", or
+/// empty if `part` carries none.
+std::string describeElasticMotion(const BuiltSystem& sys, const SimTK::State& sv, const std::string& part) {
+    double best = 0;
+    std::string where;
+    SimTK::Vec3 dir(0);
+    for (const model::SuperelementInfo& se : sys.superelements) {
+        if (se.link != part) continue;
+        const SimTK::MobilizedBody& ref = sys.matter.getMobilizedBody(se.reference);
+        const SimTK::Rotation R_GF = ref.getBodyTransform(sv).R() * se.X_LF.R();
+        const Eigen::VectorXd rates = model::superelementRates(sys.matter, se, sv);
+        for (std::size_t k = 0; k < se.realisation.outputPositions_F.size(); ++k) {
+            const Eigen::Vector3d e = se.realisation.outputShapes.middleRows(6 * static_cast<int>(k), 3) * rates;
+            const SimTK::Vec3 v = R_GF * SimTK::Vec3(e(0), e(1), e(2));
+            if (v.norm() > best) {
+                best = v.norm();
+                where = se.realisation.outputNames[k];
+                dir = v / best;
+            }
+        }
+    }
+    if (where.empty()) return "";
+    return part + " elastic: largest at " + where + ", along " + axisWords(dir) + " (site)";
+}
+
+/// Dominant motion of the bodies of one part: translation or rotation and its
+/// axis; for a part whose kinetic energy is mostly in its superelements'
+/// modal coordinates, the largest elastic motion of their output points.
 std::string describeMotion(const BuiltSystem& sys, const SimTK::State& sv, const std::string& part) {
     Eigen::Matrix3d T = Eigen::Matrix3d::Zero(), R = Eigen::Matrix3d::Zero();
-    double et = 0, er = 0;
+    double et = 0, er = 0, eModes = 0;
     for (const auto& b : sys.bodies) {
         if (partOf(b) != part) continue;
+        if (b.kind == BodyKind::SuperelementMode) {
+            // The chain bodies' and sliders' motion is not the structure's
+            // (docs/model-format.md): count their energy, describe the outputs.
+            const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
+            const SimTK::MassProperties mp = mb.getBodyMassProperties(sv);
+            const SimTK::Vec3 vc = mb.findStationVelocityInGround(sv, mp.getMassCenter());
+            const SimTK::Rotation& R_GB = mb.getBodyTransform(sv).R();
+            const SimTK::Vec3 w = mb.getBodyAngularVelocity(sv);
+            eModes += 0.5 * mp.getMass() * (~vc * vc) + 0.5 * (~w * (R_GB * (mp.calcCentralInertia() * (~R_GB * w))));
+            continue;
+        }
         const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
         const SimTK::MassProperties mp = mb.getBodyMassProperties(sv);
         const SimTK::Rotation& R_GB = mb.getBodyTransform(sv).R();
@@ -48,6 +87,15 @@ std::string describeMotion(const BuiltSystem& sys, const SimTK::State& sv, const
         Eigen::Vector3d v(vc[0], vc[1], vc[2]), ww(w[0], w[1], w[2]);
         T += mp.getMass() * v * v.transpose();
         R += ww * ww.transpose() * std::max(1e-30, (~w * Iw) / std::max(1e-300, ~w * w));
+    }
+    // Elastic kinetic energy of the part's superelements: 1/2 |zeta'|^2 (unit
+    // modal masses); the chain bodies' energy (eModes) holds their rigid motion too.
+    double eElastic = 0;
+    for (const model::SuperelementInfo& se : sys.superelements)
+        if (se.link == part) eElastic += 0.5 * model::superelementRates(sys.matter, se, sv).squaredNorm();
+    if (eElastic > 0.5 * (et + er + eModes)) {
+        const std::string elastic = describeElasticMotion(sys, sv, part);
+        if (!elastic.empty()) return elastic;
     }
     const bool rotation = er > et;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(rotation ? R : T);

@@ -40,7 +40,7 @@ namespace {
 constexpr double kLinearityTolRel = 1e-3;  // PE of a linear structure scales with the torque
 constexpr double kCsvTolRel = 1e-9;        // CSV and tables hold 10 significant digits
 
-const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
+const std::string kModel = sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
 
 /// Six short tracking cases: two elevations, three torque steps on the M2 unit.
 std::string smallSweep(const std::string& name, double durationS) {

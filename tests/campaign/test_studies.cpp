@@ -30,7 +30,7 @@ namespace {
 
 constexpr double kCsvTol = 1e-9;  // CSV tables hold 10 significant digits (relative for values above 1)
 
-const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
+const std::string kModel = sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
 
 /// CSV as rows of cells (no quoted commas in the tables read here).
 std::vector<std::vector<std::string>> readCsv(const fs::path& p) {

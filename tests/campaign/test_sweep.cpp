@@ -28,7 +28,7 @@ namespace {
 
 constexpr double kAngleTolRad = 1e-15;  // deg -> rad conversion, a few ulp
 
-const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
+const std::string kModel = sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
 
 /// A sweep with an inline base case on the reference model, plus `rest`.
 std::string sweepText(const std::string& rest) {
@@ -230,9 +230,9 @@ TEST(SweepIds, SameParametersSameIdWhateverTheSpelling) {
 TEST(SweepIds, IdFollowsModelContentNotModelPath) {
     TempDir t;
     fs::copy_file(kModel, t / "copy.urdf");
-    fs::copy_file(sourcePath("models/atlast50/control.yaml"), t / "control.yaml");
+    fs::copy_file(sourcePath("models/atlast50-lumped/control.yaml"), t / "control.yaml");
     auto sweepWith = [&](const std::string& model) {
-        return parse("base: {model: " + model + ", control: " + sourcePath("models/atlast50/control.yaml") +
+        return parse("base: {model: " + model + ", control: " + sourcePath("models/atlast50-lumped/control.yaml") +
                      ", pose: {elevation_deg: 45}}\naxes: {duration_s: [1]}\n");
     };
     const std::string original = sweepWith(kModel).cases[0].id;

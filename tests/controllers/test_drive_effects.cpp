@@ -200,7 +200,7 @@ TEST(DriveEffects, BadValuesNameFileAndKey) {
 
 TEST(DriveEffects, CliReportsNegativeFrictionAndZeroBitsWithExitCode2) {
     testing::TempDir dir;
-    const std::string model = testing::sourcePath("models/atlast50/atlast50.urdf");
+    const std::string model = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
     const std::pair<std::string, std::string> cases[] = {
         {replaceFirst(kCtl, "coulomb_nm: 2.0e5", "coulomb_nm: -2.0e5"), "axes.az.drive.friction.coulomb_nm"},
         {replaceFirst(kCtl, "bits: 26", "bits: 0"), "axes.az.encoder.bits"}};

@@ -80,7 +80,7 @@ TEST(Octave, ServoMarginsAgreeWithOctavesFrequencyResponse) {
     if (!octaveAvailable()) GTEST_SKIP() << "GNU Octave with the control package is not installed (scripts/test.sh "
                                             "installs octave and octave-control): independent margin check skipped";
     testing::TempDir dir;
-    const std::string model = testing::sourcePath("models/atlast50/atlast50.urdf");
+    const std::string model = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
     for (const char* axis : {"az", "el"}) {
         const std::string lin = (dir / (std::string(axis) + ".json")).string();
         testing::CliResult r = testing::runCli(

@@ -29,9 +29,10 @@ const Target kTargets[] = {{"az", 20, 74.3, 12.4, 1.6},  {"az", 60, 73.0, 12.5, 
 
 constexpr double kPmTol = 5.0, kGmTol = 2.0, kBwTol = 0.10;
 
-/// All 18 targets for the controller file `relPath` on the reference model.
-void expectPublishedTargets(const std::string& relPath) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
+/// All 18 targets for the controller file `relPath` on the model `modelPath`.
+void expectPublishedTargets(const std::string& relPath,
+                            const std::string& modelPath = "models/atlast50/atlast50.urdf") {
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath(modelPath));
     auto sys = model::buildSystem(spec);
     control::ControlConfig control = control::loadControlConfig(testing::sourcePath(relPath));
     for (const Target& t : kTargets) {
@@ -51,6 +52,22 @@ TEST(ReferenceController, MeetsThePublishedTargets) { expectPublishedTargets("mo
 // imperfections are not linear).
 TEST(ReferenceController, AsBuiltMeetsThePublishedTargets) {
     expectPublishedTargets("models/atlast50/control-asbuilt.yaml");
+}
+
+// The lumped model (rigid BUS) keeps copies of both files: the same loops
+// meet the same targets there.
+TEST(ReferenceController, LumpedModelsCopiesMeetThePublishedTargets) {
+    const std::string lumped = "models/atlast50-lumped/atlast50-lumped.urdf";
+    expectPublishedTargets("models/atlast50-lumped/control.yaml", lumped);
+    expectPublishedTargets("models/atlast50-lumped/control-asbuilt.yaml", lumped);
+}
+
+// The copies are the reference model's files, byte for byte.
+TEST(ReferenceController, LumpedModelsFilesAreTheReferenceModelsCopies) {
+    for (const char* f : {"control.yaml", "control-asbuilt.yaml"})
+        EXPECT_EQ(testing::readText(testing::sourcePath(std::string("models/atlast50/") + f)),
+                  testing::readText(testing::sourcePath(std::string("models/atlast50-lumped/") + f)))
+            << f;
 }
 
 // control-asbuilt.yaml is control.yaml plus imperfections: the loops (rate,

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <optional>
 
@@ -57,8 +58,13 @@ std::optional<std::string> identify(const linear::Mode& mode, const std::map<std
     return std::nullopt;
 }
 
-TEST(ReferenceModel, FivePublishedModesByShapeAndFrequency) {
-    ModelSpec spec = loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
+// Both bundled models: the reference (flexible BUS) and its lumped stand-in.
+const char* const kModels[] = {"models/atlast50/atlast50.urdf", "models/atlast50-lumped/atlast50-lumped.urdf"};
+
+class BothModels : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BothModels, FivePublishedModesByShapeAndFrequency) {
+    ModelSpec spec = loadModelSpec(testing::sourcePath(GetParam()));
     auto sys = buildSystem(spec);
     linear::ModalOptions opt;
     opt.pose.elevation = SimTK::Pi / 2;
@@ -89,8 +95,8 @@ TEST(ReferenceModel, FivePublishedModesByShapeAndFrequency) {
     EXPECT_LE(below, 6);
 }
 
-TEST(ReferenceModel, SeveralThousandTonnesAndBalanced) {
-    ModelSpec spec = loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
+TEST_P(BothModels, SeveralThousandTonnesAndBalanced) {
+    ModelSpec spec = loadModelSpec(testing::sourcePath(GetParam()));
     auto sys = buildSystem(spec);
     const double movingMass = sys->totalMass();  // the site link has no mass
     EXPECT_GT(movingMass, 2.0e6);
@@ -100,6 +106,59 @@ TEST(ReferenceModel, SeveralThousandTonnesAndBalanced) {
     for (double elDeg : {20.0, 60.0, 90.0}) {
         linear::Equilibrium eq = linear::findEquilibrium(*sys, {0.0, elDeg * SimTK::Pi / 180});
         EXPECT_LT(std::abs(eq.holdingTorqueEl), 0.01 * 6.2e5 * kStandardGravity) << elDeg;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(ReferenceModel, BothModels, ::testing::ValuesIn(kModels));
+
+// The flexible BUS of the reference model weighs what the lumped BUS does
+// (hub link + superelement = m_bus of scripts/gen_atlast50.py), carries at
+// least 50 M1 surface points (the issue's minimum for a surface fit), and M1
+// follows them.
+TEST(ReferenceModel, FlexibleBusWeighsTheLumpedBusAndCarriesTheM1Surface) {
+    const ModelSpec flex = loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
+    const ModelSpec lumped = loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    ASSERT_EQ(flex.superelements.size(), 1u);
+    EXPECT_TRUE(lumped.superelements.empty());
+    auto sysFlex = buildSystem(flex);
+    auto sysLumped = buildSystem(lumped);
+    ASSERT_EQ(sysFlex->superelements.size(), 1u);
+    const auto& se = sysFlex->superelements[0];
+    EXPECT_EQ(se.link, "bus");
+    int surface = 0;
+    for (const std::string& n : se.realisation.outputNames)
+        if (n.rfind("m1_", 0) == 0) ++surface;
+    EXPECT_GE(surface, 50);
+    ASSERT_TRUE(flex.optics.m1Surface.present);
+    EXPECT_EQ(flex.optics.m1Surface.superelement, "bus");
+    // Same moving mass apart from the counterweight, which balances the
+    // heavier rim of the flexible BUS (its mass centre lies farther forward).
+    const double cwFlex = flex.balances.at(0).mass, cwLumped = lumped.balances.at(0).mass;
+    EXPECT_NEAR(sysFlex->totalMass() - cwFlex, sysLumped->totalMass() - cwLumped, 1e-6 * sysLumped->totalMass());
+}
+
+// A what-if on the rib sections (the README's example) changes the BUS's
+// modes: doubling both bending stiffnesses of every rib bay raises its first
+// fixed-interface modes (twist, tilt, astigmatism), by less than sqrt(2)
+// since the hoops and the ribs' shear share the strain energy.
+TEST(ReferenceModel, RibSectionOverrideStiffensTheBus) {
+    const std::string file = testing::sourcePath("models/atlast50/atlast50.urdf");
+    const ModelSpec base = loadModelSpec(file);
+    ParseOptions opt;
+    for (const char* card : {"bus_rib_inner", "bus_rib_middle", "bus_rib_outer"})
+        for (const char* attr : {"iy", "iz"})
+            opt.overrides.push_back(parseOverride(std::string("bs:section[") + card + "]@" + attr + "*=2", "test"));
+    const ModelSpec stiff = loadModelSpec(file, opt);
+    auto a = buildSystem(base);
+    auto b = buildSystem(stiff);
+    const Eigen::VectorXd& fa = a->superelements.at(0).reduced.fixedInterfaceHz;
+    const Eigen::VectorXd& fb = b->superelements.at(0).reduced.fixedInterfaceHz;
+    ASSERT_GE(fa.size(), 4);
+    ASSERT_GE(fb.size(), 4);
+    for (int k = 0; k < 4; ++k) {
+        std::cout << "fixed-interface mode " << k + 1 << ": " << fa(k) << " Hz -> " << fb(k) << " Hz\n";
+        EXPECT_GT(fb(k), 1.02 * fa(k)) << k;
+        EXPECT_LT(fb(k), std::sqrt(2.0) * fa(k)) << k;
     }
 }
 

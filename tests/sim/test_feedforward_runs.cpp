@@ -65,9 +65,9 @@ TEST(FeedforwardRuns, LatencyGivesTheAnalyticLag) {
 }
 
 TEST(FeedforwardRuns, AzimuthInertiaFollowsTheElevation) {
-    const model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
+    const model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
     const control::ControlConfig control =
-        control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+        control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     auto sys = model::buildSystem(spec);
     const model::DriveInfo& az = sys->requireDrive("az");
     auto rigidAt = [&](double elDeg) {

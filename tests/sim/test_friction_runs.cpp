@@ -56,7 +56,7 @@ Trace runTorqueStep(const control::ControlConfig& control, double torque, double
     CaseSpec c;
     c.name = "friction";
     c.file = "inline";
-    c.modelPath = testing::sourcePath("models/atlast50/atlast50.urdf");
+    c.modelPath = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
     c.controlPath = "inline-control.yaml";
     c.elevation = units::degToRad(45);
     c.durationS = duration;

@@ -1,6 +1,6 @@
 // The modal solver (src/sim/modal_run) against the nonlinear runner on the
 // same cases: the time responses of a small telescope under command and torque
-// excitations, and the pointing statistics of the reference model under wind
+// excitations, and the pointing statistics of the lumped reference model (models/atlast50-lumped) under wind
 // (issue 16: within 3 %); outputs, determinism and refusals.
 #include <gtest/gtest.h>
 
@@ -112,11 +112,11 @@ TEST(ModalRun, TorqueStepResponseOfASmallTelescopeMatchesTheNonlinearRun) {
                 kStepPointing, kStepDrive);
 }
 
-TEST(ModalRun, ReferenceModelWindStatisticsWithinThreePercent) {
+TEST(ModalRun, LumpedReferenceModelWindStatisticsWithinThreePercent) {
     boresight::testing::TempDir dir;
     for (double el : {20.0, 60.0, 90.0}) {
         const fs::path p = dir.write(
-            "wind.yaml", "name: wind-modal\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+            "wind.yaml", "name: wind-modal\nmodel: " + sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                              "\npose: {azimuth_deg: 0, elevation_deg: " + std::to_string(el) +
                              "}\nduration_s: 120\nsettling_s: 20\nseed: 1\noutput: {frames_hz: 0}\n"
                              "wind: {source: synthetic, speed_ms: 9, spectrum: kaimal, angle_of_attack_deg: 0}\n");
@@ -131,13 +131,13 @@ TEST(ModalRun, ReferenceModelWindStatisticsWithinThreePercent) {
     }
 }
 
-TEST(ModalRun, ReferenceModelWithDishPanelsWindStatisticsWithinThreePercent) {
+TEST(ModalRun, LumpedReferenceModelWithDishPanelsWindStatisticsWithinThreePercent) {
     // The dishes loaded at panels (docs/wind-loads.md, "Panels"): the modal
     // solver linearises the damping of every panel's v + w x r about the mean
     // wind, the nonlinear one applies the panel loads as they are.
     boresight::testing::TempDir dir;
     const fs::path p = dir.write(
-        "wind.yaml", "name: wind-modal-panels\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+        "wind.yaml", "name: wind-modal-panels\nmodel: " + sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                          "\noverrides: ['bs:aero[bus]@rings=4', 'bs:aero[bus]@sectors=8', 'bs:aero[m2_unit]@rings=1', "
                          "'bs:aero[m2_unit]@sectors=4']\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 120\n"
                          "settling_s: 20\nseed: 1\noutput: {frames_hz: 0}\n"

@@ -69,7 +69,7 @@ TEST(ModelCache, ReusesAModelOnlyForTheSameFileAndOverrides) {
 TEST(ModelCache, ARunWithTheCacheEqualsOneWithout) {
     boresight::testing::TempDir dir;
     const sim::CaseSpec c =
-        caseFor(dir, boresight::testing::sourcePath("models/atlast50/atlast50.urdf"),
+        caseFor(dir, boresight::testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"),
                 "excitation:\n  - {type: torque_step, link: m2_unit, axis: [0, 0, 1], torque_nm: 2e5, time_s: 0.2}\n");
     sim::ModelCache cache;
     sim::PrepareOptions po;

@@ -23,7 +23,7 @@ sim::CaseSpec windCase(const boresight::testing::TempDir& dir, const std::string
                        unsigned seed) {
     const fs::path p = dir.write(
         name + ".yaml",
-        "name: " + name + "\nmodel: " + boresight::testing::sourcePath("models/atlast50/atlast50.urdf") +
+        "name: " + name + "\nmodel: " + boresight::testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
             "\npose: {azimuth_deg: 10, elevation_deg: " + std::to_string(elevationDeg) +
             "}\nduration_s: 2\nsettling_s: 0.5\nseed: " + std::to_string(seed) +
             "\noutput: {frames_hz: 25}\n"

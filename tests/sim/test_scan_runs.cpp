@@ -41,7 +41,7 @@ TEST(ScanRuns, RigidStructureHasNoResidual) {
 std::string referenceScan(const testing::TempDir& dir, bool feedforward, double duration, const std::string& extra = "") {
     return dir
         .write(std::string("ref-") + (feedforward ? "ff" : "noff") + ".yaml",
-               "name: ref\nmodel: " + testing::sourcePath("models/atlast50/atlast50.urdf") +
+               "name: ref\nmodel: " + testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                    "\ntype: " + (extra.empty() ? "scan" : "both") + "\nsettling_s: 7\nduration_s: " +
                    std::to_string(duration) + "\npose: {azimuth_deg: 0, elevation_deg: 20}\noutput: {frames_hz: 0}\n"
                    "scan:\n  pattern: lissajous_daisy\n  repetitions: 2\n  ramp_s: auto\n  feedforward: " +
@@ -82,14 +82,14 @@ TEST(ScanRuns, AScanBeyondTheAzimuthJointLimitIsRefused) {
     testing::TempDir dir;
     auto scanAt = [&](double az) {
         return dir
-            .write("az.yaml", "name: az\nmodel: " + testing::sourcePath("models/atlast50/atlast50.urdf") +
+            .write("az.yaml", "name: az\nmodel: " + testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                                   "\ntype: scan\npose: {azimuth_deg: " + std::to_string(az) +
                                   ", elevation_deg: 20}\nscan:\n  pattern: lissajous_daisy\n")
             .string();
     };
     try {
         makeScanCase(loadCase(scanAt(269.5)), model::loadModelSpec(testing::sourcePath(
-                                                  "models/atlast50/atlast50.urdf")));
+                                                  "models/atlast50-lumped/atlast50-lumped.urdf")));
         FAIL() << "a scan through the +270 deg azimuth limit was accepted";
     } catch (const InputError& e) {
         const std::string m = e.what();
@@ -97,7 +97,7 @@ TEST(ScanRuns, AScanBeyondTheAzimuthJointLimitIsRefused) {
         EXPECT_NE(m.find("beyond the azimuth joint limits [-270, 270] deg"), std::string::npos) << m;
     }
     EXPECT_NO_THROW(makeScanCase(loadCase(scanAt(250)),
-                                 model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"))));
+                                 model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"))));
 }
 
 }  // namespace

@@ -24,8 +24,8 @@ CaseSpec baseCase(double elevationDeg, double duration) {
     CaseSpec c;
     c.name = "test";
     c.file = "inline";
-    c.modelPath = testing::sourcePath("models/atlast50/atlast50.urdf");
-    c.controlPath = testing::sourcePath("models/atlast50/control.yaml");
+    c.modelPath = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
+    c.controlPath = testing::sourcePath("models/atlast50-lumped/control.yaml");
     c.elevation = units::degToRad(elevationDeg);
     c.durationS = duration;
     c.output.framesHz = 0;

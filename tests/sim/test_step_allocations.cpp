@@ -132,7 +132,7 @@ namespace fs = std::filesystem;
 TEST(StepAllocations, NoneOfOursInAThousandStepsOfAWindRun) {
     boresight::testing::TempDir dir;
     const fs::path c = dir.write(
-        "alloc.yaml", "name: alloc\nmodel: " + boresight::testing::sourcePath("models/atlast50/atlast50.urdf") +
+        "alloc.yaml", "name: alloc\nmodel: " + boresight::testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                           "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 12\nsettling_s: 1\n"
                           "output: {rate_hz: 50, frames_hz: 25}\n"
                           "wind: {source: synthetic, speed_ms: 9, spectrum: kaimal, angle_of_attack_deg: 0}\n");

@@ -32,8 +32,8 @@ CaseSpec trackingCase(double elDeg, double duration) {
     CaseSpec c;
     c.name = "track";
     c.file = "inline";
-    c.modelPath = testing::sourcePath("models/atlast50/atlast50.urdf");
-    c.controlPath = testing::sourcePath("models/atlast50/control.yaml");
+    c.modelPath = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
+    c.controlPath = testing::sourcePath("models/atlast50-lumped/control.yaml");
     c.azimuth = units::degToRad(30);
     c.elevation = units::degToRad(elDeg);
     c.durationS = duration;
@@ -42,8 +42,8 @@ CaseSpec trackingCase(double elDeg, double duration) {
 }
 
 TEST(Tracking, NoWindDynamicErrorIsNumericalNoiseAndStaticIsTheGravitySag) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     for (double el : {20.0, 90.0}) {
         CaseSpec c = trackingCase(el, 5.0);
         RunResult r = simulate(c, spec, control);
@@ -68,8 +68,8 @@ TEST(Tracking, NoWindDynamicErrorIsNumericalNoiseAndStaticIsTheGravitySag) {
 }
 
 TEST(Tracking, DeterministicRuns) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     CaseSpec c = trackingCase(45, 2.0);
     Excitation e;
     e.kind = Excitation::Kind::CommandStep;
@@ -84,8 +84,8 @@ TEST(Tracking, DeterministicRuns) {
 }
 
 TEST(Tracking, StatisticsUseEverySampleWhateverTheOutputRateAndEndAtTheDuration) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     CaseSpec c = trackingCase(60, 3.0);
     Excitation e;
     e.kind = Excitation::Kind::TorqueStep;
@@ -111,8 +111,8 @@ TEST(Tracking, StatisticsUseEverySampleWhateverTheOutputRateAndEndAtTheDuration)
 }
 
 TEST(Tracking, AWindowWithoutSamplesIsAnErrorNotAZero) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     CaseSpec c = trackingCase(60, 1.0);
     c.settlingS = 1.0 - 0.5 * control.samplePeriod();
     EXPECT_THROW(simulate(c, spec, control), InputError);
@@ -121,8 +121,8 @@ TEST(Tracking, AWindowWithoutSamplesIsAnErrorNotAZero) {
 }
 
 TEST(Tracking, PreloadThroughThePositionIntegratorOrAWarning) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     ASSERT_GT(control.el.positionKi, 0);
     CaseSpec c = trackingCase(30, 2.0);
     control.el.velocityKi = 0;  // P velocity loop: the position integrator holds the gravity torque
@@ -138,8 +138,8 @@ TEST(Tracking, PreloadThroughThePositionIntegratorOrAWarning) {
 }
 
 TEST(Tracking, DivergenceIsReportedWithTimeAndSignalAndKeepsThePartialSeries) {
-    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50/atlast50.urdf"));
-    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50/control.yaml"));
+    model::ModelSpec spec = model::loadModelSpec(testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf"));
+    control::ControlConfig control = control::loadControlConfig(testing::sourcePath("models/atlast50-lumped/control.yaml"));
     control.az.velocityKp *= 30;   // far beyond the gain margin: unstable
     control.az.torqueLimit = 1e30;  // no saturation to turn it into a bounded limit cycle
     CaseSpec c = trackingCase(45, 20.0);
@@ -162,7 +162,7 @@ TEST(RunCommand, TheResolvedCaseReadsBackAsTheCaseTextWhateverItsLayout) {
     // text in case.resolved.yaml still reads back exactly, and render accepts the run.
     testing::TempDir dir;
     const std::string text = "   # an indented comment first\r\nname: odd\r\nmodel: " +
-                             testing::sourcePath("models/atlast50/atlast50.urdf") +
+                             testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                              "\r\npose: {azimuth_deg: 0, elevation_deg: 45}\r\nduration_s: 0.2\r\nsettling_s: 0";
     const std::string casePath = dir.write("odd.yaml", text).string();
     const std::string out = (dir / "run").string();
@@ -176,7 +176,7 @@ TEST(RunCommand, TheResolvedCaseReadsBackAsTheCaseTextWhateverItsLayout) {
 TEST(RunCommand, WritesTheRunDirectoryAndSummary) {
     testing::TempDir dir;
     const std::string casePath = dir.write("track.yaml", "name: track\nmodel: " +
-                                                             testing::sourcePath("models/atlast50/atlast50.urdf") +
+                                                             testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                                                              "\npose: {azimuth_deg: 10, elevation_deg: 50}\n"
                                                              "duration_s: 2\nsettling_s: 0.5\n")
                                      .string();
@@ -231,7 +231,7 @@ TEST(RunCommand, WritesTheRunDirectoryAndSummary) {
 TEST(RunCommand, NeverReplacesAFolderThatIsNotARunDirectory) {
     testing::TempDir dir;
     const std::string casePath = dir.write("track.yaml", "name: track\nmodel: " +
-                                                             testing::sourcePath("models/atlast50/atlast50.urdf") +
+                                                             testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                                                              "\npose: {azimuth_deg: 10, elevation_deg: 50}\n"
                                                              "duration_s: 0.5\n")
                                      .string();
@@ -245,7 +245,7 @@ TEST(RunCommand, NeverReplacesAFolderThatIsNotARunDirectory) {
 
 TEST(RunCommand, BadCaseFilesNameFileAndKey) {
     testing::TempDir dir;
-    const std::string model = testing::sourcePath("models/atlast50/atlast50.urdf");
+    const std::string model = testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
     struct Bad {
         std::string text, expect;
     };

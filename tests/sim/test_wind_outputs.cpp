@@ -22,7 +22,7 @@ using testing::sourcePath;
 constexpr double kSolverAgreement = 0.02;   // mean loads of the modal against the nonlinear run, relative
 
 sim::CaseSpec windCase(testing::TempDir& dir, const std::string& extra) {
-    const auto p = dir.write("wind.yaml", "name: wind-out\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+    const auto p = dir.write("wind.yaml", "name: wind-out\nmodel: " + sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                                               "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 12\n"
                                               "settling_s: 4\nseed: 3\noutput: {frames_hz: 0, rate_hz: 20}\n" + extra +
                                               "wind: {source: synthetic, speed_ms: 9, angle_of_attack_deg: 30}\n");

@@ -6,8 +6,8 @@
 namespace boresight::testing {
 
 const ReferenceModel& referenceModel() {
-    static const ReferenceModel r{model::loadModelSpec(sourcePath("models/atlast50/atlast50.urdf")),
-                                  control::loadControlConfig(sourcePath("models/atlast50/control.yaml"))};
+    static const ReferenceModel r{model::loadModelSpec(sourcePath("models/atlast50-lumped/atlast50-lumped.urdf")),
+                                  control::loadControlConfig(sourcePath("models/atlast50-lumped/control.yaml"))};
     return r;
 }
 

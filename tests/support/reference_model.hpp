@@ -1,5 +1,6 @@
 #pragma once
-// Test data shared by the simulation tests: the reference model with its
+// Test data shared by the simulation tests: the lumped reference model
+// (models/atlast50-lumped: rigid BUS, the fast stand-in for mechanics tests) with its
 // controller file, parsed once per test process, and the small
 // Lissajous-daisy scan section of the mini-model scan cases.
 #include "controllers/control_config.hpp"
@@ -8,11 +9,11 @@
 namespace boresight::testing {
 
 struct ReferenceModel {
-    model::ModelSpec spec;            // models/atlast50/atlast50.urdf
-    control::ControlConfig control;   // models/atlast50/control.yaml
+    model::ModelSpec spec;            // models/atlast50-lumped/atlast50-lumped.urdf
+    control::ControlConfig control;   // models/atlast50-lumped/control.yaml
 };
 
-/// The reference model and its controllers, loaded at the first call.
+/// The lumped reference model and its controllers, loaded at the first call.
 const ReferenceModel& referenceModel();
 
 /// A `scan:` section (YAML, two-space indent, without `feedforward`): a

@@ -218,7 +218,7 @@ TEST(WindOnTheReferenceModel, DynamicPointingErrorGrowsWithTheSquareOfTheSpeed) 
     std::vector<double> pe;
     for (double speed : {4.0, 8.0, 16.0}) {
         const std::string path =
-            dir.write("w.yaml", "name: w\nmodel: " + testing::sourcePath("models/atlast50/atlast50.urdf") +
+            dir.write("w.yaml", "name: w\nmodel: " + testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
                                     "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 40\nsettling_s: 10\n"
                                     "output: {frames_hz: 0}\nwind: {source: synthetic, speed_ms: " +
                                     std::to_string(speed) + ", angle_of_attack_deg: 0, ramp_s: 5}\n")
