@@ -1,5 +1,7 @@
 #include "src/model/superelement_force.hpp"
 
+#include <algorithm>
+
 namespace boresight::model {
 
 Eigen::VectorXd superelementCoordinates(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
@@ -48,14 +50,33 @@ void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const Su
     }
 }
 
+SuperelementForces::SuperelementForces(const SimTK::SimbodyMatterSubsystem& matter,
+                                       const std::vector<SuperelementInfo>& elements)
+    : matter_(matter), elements_(elements) {
+    Eigen::Index n = 0;
+    for (const SuperelementInfo& se : elements_) n = std::max<Eigen::Index>(n, se.realisation.K.rows());
+    z_.resize(n);
+    zdot_.resize(n);
+    f_.resize(n);
+}
+
 void SuperelementForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
     for (const SuperelementInfo& se : elements_) {
-        const Eigen::VectorXd f = -(se.realisation.K * superelementCoordinates(matter_, se, s) +
-                                    se.realisation.D * superelementRates(matter_, se, s));
-        for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
-            const int u = matter_.getMobilizedBody(se.modeBodies[j]).getFirstUIndex(s);
-            mobilityForces[u] += se.realisation.modes[j].scale * f(static_cast<int>(j));
+        const Eigen::Index nm = static_cast<Eigen::Index>(se.modeBodies.size());
+        auto z = z_.head(nm), zdot = zdot_.head(nm), f = f_.head(nm);
+        for (Eigen::Index j = 0; j < nm; ++j) {
+            const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(se.modeBodies[static_cast<std::size_t>(j)]);
+            const double scale = se.realisation.modes[static_cast<std::size_t>(j)].scale;
+            z(j) = scale * mb.getOneQ(s, 0);
+            zdot(j) = scale * mb.getOneU(s, 0);
+        }
+        f.noalias() = se.realisation.K * z;
+        f.noalias() += se.realisation.D * zdot;
+        for (Eigen::Index j = 0; j < nm; ++j) {
+            const std::size_t jj = static_cast<std::size_t>(j);
+            const int u = matter_.getMobilizedBody(se.modeBodies[jj]).getFirstUIndex(s);
+            mobilityForces[u] -= se.realisation.modes[jj].scale * f(j);
         }
     }
 }

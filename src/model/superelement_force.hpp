@@ -50,10 +50,12 @@ void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const Su
                            SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces);
 
 /// Stiffness and damping of every superelement on its modal coordinates.
+/// calcForce does not allocate (it runs on every right-hand side): the modal
+/// coordinates, rates and forces go through buffers sized here, from the
+/// realisations, which must not change afterwards.
 class SuperelementForces : public SimTK::Force::Custom::Implementation {
 public:
-    SuperelementForces(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<SuperelementInfo>& elements)
-        : matter_(matter), elements_(elements) {}
+    SuperelementForces(const SimTK::SimbodyMatterSubsystem& matter, const std::vector<SuperelementInfo>& elements);
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
@@ -61,6 +63,8 @@ public:
 private:
     const SimTK::SimbodyMatterSubsystem& matter_;
     const std::vector<SuperelementInfo>& elements_;  // owned by the BuiltSystem
+    // Work space of calcForce (one BuiltSystem is driven by one thread at a time).
+    mutable Eigen::VectorXd z_, zdot_, f_;
 };
 
 }  // namespace boresight::model

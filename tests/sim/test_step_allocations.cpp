@@ -4,7 +4,9 @@
 // namespace boresight) or Simbody's (a frame inside a libSimTK library).
 // Frames of templates (std::, Eigen::, SimTK:: instantiated in this binary)
 // and of libstdc++ are looked through. 1000 integrator steps of a wind run
-// on the reference model, after warm-up, must allocate nothing of ours;
+// on each bundled model (the reference model with its flexible BUS
+// superelement and deformed-M1 pointing, and the lumped one), after
+// warm-up, must allocate nothing of ours;
 // Simbody's own count is printed (docs/performance.md).
 #include <gtest/gtest.h>
 
@@ -129,10 +131,12 @@ namespace {
 using namespace boresight;
 namespace fs = std::filesystem;
 
-TEST(StepAllocations, NoneOfOursInAThousandStepsOfAWindRun) {
+class StepAllocations : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StepAllocations, NoneOfOursInAThousandStepsOfAWindRun) {
     boresight::testing::TempDir dir;
     const fs::path c = dir.write(
-        "alloc.yaml", "name: alloc\nmodel: " + boresight::testing::sourcePath("models/atlast50-lumped/atlast50-lumped.urdf") +
+        "alloc.yaml", "name: alloc\nmodel: " + boresight::testing::sourcePath(GetParam()) +
                           "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 12\nsettling_s: 1\n"
                           "output: {rate_hz: 50, frames_hz: 25}\n"
                           "wind: {source: synthetic, speed_ms: 9, spectrum: kaimal, angle_of_attack_deg: 0}\n");
@@ -170,5 +174,9 @@ TEST(StepAllocations, NoneOfOursInAThousandStepsOfAWindRun) {
     const sim::RunResult r = run.finish();
     EXPECT_TRUE(r.ok()) << r.error;
 }
+
+INSTANTIATE_TEST_SUITE_P(BundledModels, StepAllocations,
+                         ::testing::Values("models/atlast50/atlast50.urdf",
+                                           "models/atlast50-lumped/atlast50-lumped.urdf"));
 
 }  // namespace
