@@ -17,15 +17,24 @@
 #include "src/campaign/folder.hpp"
 #include "src/campaign/sweep.hpp"
 #include "src/common/error.hpp"
+#include "src/common/input_file.hpp"
 #include "src/common/units.hpp"
 #include "src/sim/run_directory.hpp"
 #include "viz/plot.hpp"
 #include "viz/run_plots.hpp"
+#include "wind/coherent_field.hpp"
+#include "wind/wind_synth.hpp"
 
 namespace fs = std::filesystem;
 
 namespace boresight::campaign {
 namespace {
+
+// The wind sweep's cases leave reference_height_m at the case default;
+// roughness_length_m must lie in the case's range and below that height
+// (docs/case-format.md, "Wind").
+constexpr double kCaseReferenceHeightM = 10;
+constexpr double kMinRoughnessM = 1e-5, kMaxRoughnessM = 10;
 
 /// Shortest text that reads back as the same double (no 59.99999999999999 for 60).
 std::string num(double v) { return formatShortest(v); }
@@ -254,7 +263,63 @@ StudyResult runStudy(const std::string& sweepText, const StudyOptions& s, Report
     return res;
 }
 
+/// The wind-model options of the wind sweep (docs/campaigns.md, 7a): each
+/// value one of its case key's, and no combination a case would refuse.
+/// Returns w with the profile and length-scale law in their canonical names
+/// (the case parser takes "LOG" as "log": one case, one case id).
+WindSweepOptions checkWindModel(WindSweepOptions w) {
+    auto oneOf = [](const std::optional<std::string>& v, const std::string& option,
+                    const std::vector<std::string>& values) {
+        if (!v || std::find(values.begin(), values.end(), *v) != values.end()) return;
+        std::string names;
+        for (std::size_t i = 0; i < values.size(); ++i) names += (i ? " or " : "") + values[i];
+        throw InputError("", option, "must be " + names + ", got " + quoteForMessage(*v, 40));
+    };
+    oneOf(w.field, "--field", {"series", "coherent"});
+    // The names the case parser reads (wind/wind_synth.hpp).
+    if (w.profile) w.profile = wind::parseProfileLaw(*w.profile, "--profile") == wind::ProfileLaw::Log ? "log" : "power";
+    if (w.lengthScaleLaw)
+        w.lengthScaleLaw = wind::lengthScaleLawName(wind::parseLengthScaleLaw(*w.lengthScaleLaw, "--length-scale-law"));
+    const bool coherent = w.field && *w.field == "coherent";
+    if (w.roughnessLengthM) {
+        const double z0 = *w.roughnessLengthM;
+        checkFinite(z0, "--roughness-length", kMinRoughnessM, kMaxRoughnessM, "m");
+        if (z0 >= kCaseReferenceHeightM)
+            throw InputError("", "--roughness-length",
+                             "must be below the reference height of the sweep's wind (" + num(kCaseReferenceHeightM) +
+                                 " m), got " + num(z0) + " m");
+        const double bottom = wind::CoherentWindSettings{}.bottomM;
+        if (coherent && z0 >= bottom)
+            throw InputError("", "--roughness-length",
+                             "with --field coherent it must be below the lowest row of the field's grid (" + num(bottom) +
+                                 " m above ground), got " + num(z0) + " m");
+    }
+    if (w.shearFluctuations && coherent)
+        throw InputError("", "--shear-fluctuations",
+                         "applies to --field series only (the coherent field generates the fluctuations at each "
+                         "height)");
+    return w;
+}
+
+/// ", field coherent, profile log, ..." for the description and the report;
+/// "" when no wind-model option was given.
+std::string windModelProse(const WindSweepOptions& w) {
+    std::string s;
+    if (w.field) s += ", field " + *w.field;
+    if (w.profile) s += ", " + *w.profile + " profile";
+    if (w.roughnessLengthM) s += ", roughness length " + num(*w.roughnessLengthM) + " m";
+    if (w.lengthScaleLaw) s += ", length scale law " + *w.lengthScaleLaw;
+    if (w.shearFluctuations) s += std::string(", shear_fluctuations ") + (*w.shearFluctuations ? "true" : "false");
+    return s;
+}
+
 }  // namespace
+
+bool parseBoolOption(const std::string& text, const std::string& option) {
+    if (text == "true") return true;
+    if (text == "false") return false;
+    throw InputError("", option, "must be true or false, got " + quoteForMessage(text, 40));
+}
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
     std::vector<double> v;
@@ -277,7 +342,8 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     return v;
 }
 
-std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
+std::string windSweepText(const StudyOptions& s, const WindSweepOptions& given) {
+    const WindSweepOptions w = checkWindModel(given);
     checkList(w.elevationsDeg, "--elevations", 0, 90, "deg", 0.01);
     checkList(w.speedsMs, "--speeds", 0.1, 100, "m/s", 0.05);
     checkList(w.anglesDeg, "--angles", -360, 360, "deg", 0.01, 360);
@@ -293,13 +359,19 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
     if (!(w.durationS > 0)) throw InputError("", "--duration", "must be positive (s)");
     if (!(w.settlingS >= 0) || w.settlingS >= w.durationS)
         throw InputError("", "--settling", "must be at least 0 and shorter than --duration (" + num(w.durationS) + " s)");
+    std::ostringstream windModel;   // the wind-model keys given, in the order of docs/case-format.md
+    if (w.field) windModel << "    field: " << *w.field << "\n";
+    if (w.profile) windModel << "    profile: " << *w.profile << "\n";
+    if (w.roughnessLengthM) windModel << "    roughness_length_m: " << num(*w.roughnessLengthM) << "\n";
+    if (w.lengthScaleLaw) windModel << "    length_scale_law: " << *w.lengthScaleLaw << "\n";
+    if (w.shearFluctuations) windModel << "    shear_fluctuations: " << (*w.shearFluctuations ? "true" : "false") << "\n";
     std::ostringstream t;
     t << "# Written by `boresight wind sweep`: wind-loaded tracking, elevation x wind speed x angle of attack.\n"
       << "campaign: wind-sweep\n"
       << "description: >-\n  Wind sweep: tracking at EL " << prose(w.elevationsDeg) << " deg in synthetic " << w.spectrum
       << " wind of RMS horizontal speed " << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg)
       << " deg, " << num(w.durationS) << " s per case (statistics after " << num(w.settlingS) << " s), seed " << w.seed
-      << (s.solver == "modal" ? ", modal solver" : "") << ".\n"
+      << windModelProse(w) << (s.solver == "modal" ? ", modal solver" : "") << ".\n"
       << "base:\n" << baseHeader(s)
       << "  type: tracking\n"
       << "  pose: {azimuth_deg: " << num(w.azimuthDeg) << ", elevation_deg: " << num(w.elevationsDeg.front()) << "}\n"
@@ -309,6 +381,7 @@ std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w) {
       << "  output: {frames_hz: 0}\n"
       << "  wind:\n    source: synthetic\n    speed_ms: " << num(w.speedsMs.front())
       << "\n    angle_of_attack_deg: " << num(w.anglesDeg.front()) << "\n    spectrum: " << w.spectrum << "\n"
+      << windModel.str()
       << "axes:\n"
       << "  pose.elevation_deg: " << list(w.elevationsDeg) << "\n"
       << "  wind.speed_ms: " << list(w.speedsMs) << "\n"
@@ -422,7 +495,8 @@ StudyResult runWindSweep(const StudyOptions& s, const WindSweepOptions& w) {
     return runStudy(text, s, ro, [&](const std::vector<CaseRow>& rows, ReportOptions& r) {
         std::ostringstream md;
         md << "## Wind sweep\n\nTracking at EL " << prose(w.elevationsDeg) << " deg, azimuth " << num(w.azimuthDeg)
-           << " deg, in synthetic " << w.spectrum << " wind (seed " << w.seed << ") of RMS horizontal speed "
+           << " deg, in synthetic " << w.spectrum << " wind (seed " << w.seed << windModelProse(checkWindModel(w))
+           << ") of RMS horizontal speed "
            << prose(w.speedsMs) << " m/s at angles of attack " << prose(w.anglesDeg) << " deg: " << rows.size()
            << " cases of " << num(w.durationS) << " s, statistics after " << num(w.settlingS)
            << " s. The sweep file is [campaign/sweep.yaml](campaign/sweep.yaml); every run is in campaign/runs/. "

@@ -44,6 +44,13 @@ struct WindSweepOptions {
     double azimuthDeg = 0;
     std::string spectrum = "kaimal";
     long long seed = 1;
+    /// The wind-model keys written into every case (docs/case-format.md,
+    /// "Wind"); unset: the key is left out and the case default applies.
+    std::optional<std::string> field;            ///< --field: `field`, series or coherent
+    std::optional<std::string> profile;          ///< --profile: `profile`, power or log
+    std::optional<double> roughnessLengthM;      ///< --roughness-length: `roughness_length_m`, m
+    std::optional<std::string> lengthScaleLaw;   ///< --length-scale-law: `length_scale_law`, iec or en1991
+    std::optional<bool> shearFluctuations;       ///< --shear-fluctuations: `shear_fluctuations` (field: series only)
     std::vector<BudgetPoint> budget = defaultBudget();
     /// Elevation of the budget comparison: default 20 deg (the allocations of
     /// BRIEF.md; without cases there the report says the table is left out);
@@ -61,7 +68,10 @@ struct ScanSweepOptions {
 
 /// The sweep file text of a study (model and control paths made absolute).
 /// Throws InputError naming `option` for empty lists, duplicates, or values
-/// out of range.
+/// out of range; for the wind sweep also for a wind-model value that is not
+/// one of the key's values or out of its range, and for a combination the
+/// case would refuse (--shear-fluctuations with --field coherent; a
+/// roughness length the case's defaults cannot take).
 std::string windSweepText(const StudyOptions& s, const WindSweepOptions& w);
 std::string scanSweepText(const StudyOptions& s, const ScanSweepOptions& o);
 
@@ -121,6 +131,9 @@ struct StudyValues {
 };
 StudyValues runStudyValues(const std::string& sweepText, const std::string& caseDir, const StudyOptions& s,
                            const std::function<std::string(std::size_t)>& what);
+
+/// "true" / "false" -> the bool; InputError naming `option` for anything else.
+bool parseBoolOption(const std::string& text, const std::string& option);
 
 /// "20,60,90" -> {20, 60, 90}; InputError naming `option` for anything else.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);

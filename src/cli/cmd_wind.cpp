@@ -76,11 +76,44 @@ void runBlocks(const BlocksArgs& a) {
     }
 }
 
+/// The wind-model options that `wind synth` and `wind sweep` share: one name
+/// (after the case key), one set of values and one check each. What an option
+/// left out means differs per command; the help texts say it.
+struct WindModelArgs {
+    std::string spectrum = "kaimal";
+    std::string profile;          ///< "" = not given
+    std::string lengthScaleLaw;   ///< "" = not given
+    double roughnessM = 0.01;
+    CLI::Option* roughnessOpt = nullptr;
+
+    struct Help {
+        std::string profile, lengthScaleLaw, roughness;
+    };
+    /// Adds --spectrum, --profile, --length-scale-law and --roughness-length
+    /// (alias --roughness) to cmd.
+    void addTo(CLI::App& cmd, const Help& help) {
+        cmd.add_option("--spectrum", spectrum,
+                       "Wind spectrum: kaimal (default; IEC 61400-1 form), vonkarman (isotropic, IEC/ESDU) or "
+                       "davenport (along-wind; v and w use Kaimal)")
+            ->check(CLI::IsMember({"kaimal", "vonkarman", "davenport"}));
+        cmd.add_option("--profile", profile, help.profile)->check(CLI::IsMember({"power", "log"}));
+        cmd.add_option("--length-scale-law", lengthScaleLaw, help.lengthScaleLaw);   // checked by the parser
+        roughnessOpt = cmd.add_option("--roughness-length,--roughness", roughnessM, help.roughness);
+    }
+    bool hasRoughness() const { return roughnessOpt->count() > 0; }
+    /// After parsing: the roughness length, checked (finite, positive, at most 10 m).
+    double getRoughness() const {
+        if (!std::isfinite(roughnessM) || roughnessM <= 0 || roughnessM > 10)
+            throw InputError("", "--roughness-length", "the roughness length must be positive and at most 10 m");
+        return roughnessM;
+    }
+};
+
 struct SynthArgs {
     double speed = 0;
     double duration = 0;
     double rate = 20;
-    std::string spectrum = "kaimal";
+    WindModelArgs model;   // --spectrum, --profile, --length-scale-law, --roughness-length
     double ti = 0;
     double lengthScale = 0;
     CLI::Option* tiOpt = nullptr;
@@ -89,11 +122,7 @@ struct SynthArgs {
     double directionDeg = 270;
     std::uint64_t seed = 1;
     std::string out;
-    double roughness = 0.01;
-    std::string lengthLaw = "iec";
-    CLI::Option* lengthLawOpt = nullptr;
     std::string points;
-    std::string profile = "log";
     double shearExponent = 0.15;
     std::string decay = "12";
     double coherenceScale = 0;
@@ -107,9 +136,10 @@ const char* kComponentNames[3] = {"u", "v", "w"};
 // --points: the coherent field at the points of a file, one column set per point.
 void runSynthPoints(const SynthArgs& a, wind::SynthOptions o) {
     wind::CoherentOptions co;
-    if (a.lengthLawOpt->count() == 0) o.lengthLaw = wind::LengthScaleLaw::En1991;
+    if (a.model.lengthScaleLaw.empty()) o.lengthLaw = wind::LengthScaleLaw::En1991;
     co.synth = o;
-    co.profile = wind::parseProfileLaw(a.profile, "--profile");
+    const std::string profile = a.model.profile.empty() ? "log" : a.model.profile;
+    co.profile = wind::parseProfileLaw(profile, "--profile");
     co.shearExponent = a.shearExponent;
     const std::vector<double> decay = campaign::parseNumberList(a.decay, "--coherence-decay");
     if (decay.size() != 1 && decay.size() != 3)
@@ -131,7 +161,7 @@ void runSynthPoints(const SynthArgs& a, wind::SynthOptions o) {
                   "# field=coherent spectrum=%s rms_speed=%g m/s at z_ref=%g m mean_speed_ref=%.6g m/s profile=%s "
                   "roughness=%g m length_scale_law=%s coherence_decay=%g,%g,%g coherence_scale=%g m "
                   "direction_from=%g deg rate=%g Hz duration=%g s seed=%llu\n",
-                  wind::spectrumName(o.kind).c_str(), o.speedMs, o.heightM, s.meanSpeedRefMs, a.profile.c_str(),
+                  wind::spectrumName(o.kind).c_str(), o.speedMs, o.heightM, s.meanSpeedRefMs, profile.c_str(),
                   o.roughnessM, wind::lengthScaleLawName(o.lengthLaw).c_str(), co.coherence.decay[0],
                   co.coherence.decay[1], co.coherence.decay[2], wind::calcCoherenceScale(co), a.directionDeg,
                   o.rateHz, o.durationS, static_cast<unsigned long long>(o.seed));
@@ -208,14 +238,15 @@ void runSynth(const SynthArgs& a) {
     checkDurationOption(a.duration);
     o.durationS = a.duration;
     o.rateHz = a.rate;
-    o.kind = wind::parseSpectrumKind(a.spectrum);
+    o.kind = wind::parseSpectrumKind(a.model.spectrum);
     if (a.tiOpt->count() > 0) o.turbulenceIntensity = a.ti;
     if (a.lengthOpt->count() > 0) o.lengthScaleM = a.lengthScale;
     o.heightM = a.height;
     o.directionRad = units::degToRad(a.directionDeg);
     o.seed = a.seed;
-    o.roughnessM = a.roughness;
-    o.lengthLaw = wind::parseLengthScaleLaw(a.lengthLaw, "--length-scale-law");
+    o.roughnessM = a.model.getRoughness();
+    o.lengthLaw = wind::parseLengthScaleLaw(a.model.lengthScaleLaw.empty() ? "iec" : a.model.lengthScaleLaw,
+                                            "--length-scale-law");
     if (!a.points.empty()) return runSynthPoints(a, o);
     if (a.check || !a.checkJson.empty())
         throw InputError("", "--check", "the field check needs --points (two or more points for the coherence)");
@@ -292,10 +323,6 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     synth->add_option("--speed", s->speed, "RMS horizontal wind speed sqrt(mean(u^2+v^2)), m/s")->required();
     synth->add_option("--duration", s->duration, "Duration, s")->required();
     synth->add_option("--rate", s->rate, "Sampling rate, Hz (default 20)");
-    synth->add_option("--spectrum", s->spectrum,
-                      "kaimal (default; IEC 61400-1 form), vonkarman (isotropic, IEC/ESDU) or davenport "
-                      "(along-wind; v and w use Kaimal)")
-        ->check(CLI::IsMember({"kaimal", "vonkarman", "davenport"}));
     s->tiOpt = synth->add_option("--turbulence-intensity", s->ti,
                       "sigma_u / mean speed of the along-wind component (default 1/ln(z/0.01 m), open flat "
                       "terrain, EN 1991-1-4: 0.145 at 10 m)");
@@ -305,18 +332,16 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     synth->add_option("--height", s->height,
                       "Height above ground z, m, for the defaults (default 10); with --points the reference height "
                       "at which --speed, --turbulence-intensity and --length-scale are given");
-    synth->add_option("--roughness", s->roughness,
-                      "Roughness length z0, m (default 0.01): default turbulence intensity 1/ln(z/z0), the log "
-                      "profile and the en1991 length scale");
-    s->lengthLawOpt = synth->add_option("--length-scale-law", s->lengthLaw,
-                      "Default length scale with height: iec (8.1*0.7*min(z,60 m); default for one point) or "
-                      "en1991 (300 m (z/200 m)^(0.67+0.05 ln z0); default with --points)");
+    s->model.addTo(*synth,
+                   {"With --points: mean profile log (default; ln(z/z0)/ln(z_ref/z0)) or power ((z/z_ref)^alpha)",
+                    "Default length scale with height: iec (8.1*0.7*min(z,60 m); default for one point) or "
+                    "en1991 (300 m (z/200 m)^(0.67+0.05 ln z0); default with --points)",
+                    "Roughness length z0, m (default 0.01): default turbulence intensity 1/ln(z/z0), the log "
+                    "profile and the en1991 length scale"});
     synth->add_option("--points", s->points,
                       "CSV file with the header x,y,z and one point per line (site frame, m, z above ground): "
                       "generate the spatially coherent field at these points and write time,u_0,v_0,w_0,u_1,... "
                       "(docs/wind-data.md, 6.6)");
-    synth->add_option("--profile", s->profile, "With --points: mean profile log (default) or power")
-        ->check(CLI::IsMember({"log", "power"}));
     synth->add_option("--shear-exponent", s->shearExponent, "With --points and --profile power: alpha (default 0.15)");
     synth->add_option("--coherence-decay", s->decay,
                       "With --points: decay a of exp(-a sqrt((f r/U)^2 + (0.12 r/L_c)^2)), one value or u,v,w "
@@ -339,7 +364,8 @@ CommandRegistrar reg(60, [](CLI::App& app) {
     struct SweepArgs {
         StudyArgs study;
         campaign::WindSweepOptions wind;
-        std::string speeds = "3.5,9,15", angles = "0,45,90,135,180", budget;
+        WindModelArgs model;
+        std::string speeds = "3.5,9,15", angles = "0,45,90,135,180", budget, field, shearFluctuations;
         double budgetElevation = 20;
     };
     auto w = std::make_shared<SweepArgs>();
@@ -361,8 +387,22 @@ CommandRegistrar reg(60, [](CLI::App& app) {
                       "Seconds at the start of each case left out of the statistics (default 20)")
         ->check(CLI::NonNegativeNumber);
     sweep->add_option("--azimuth", w->wind.azimuthDeg, "Azimuth of the telescope, deg (default 0)");
-    sweep->add_option("--spectrum", w->wind.spectrum, "Wind spectrum: kaimal (default), vonkarman or davenport")
-        ->check(CLI::IsMember({"kaimal", "vonkarman", "davenport"}));
+    w->model.addTo(*sweep,
+                   {"Mean wind profile of every case (wind.profile): power ((z/z_ref)^0.15) or log "
+                    "(ln(z/z0)/ln(z_ref/z0)); default: the case default, power for --field series, log for coherent",
+                    "Length scale with height of every case (wind.length_scale_law): iec (8.1*0.7*min(z, 60 m)) or "
+                    "en1991 (300 m (z/200 m)^(0.67+0.05 ln z0)); default: iec for --field series, en1991 for coherent",
+                    "Roughness length z0 of every case (wind.roughness_length_m), m, in [1e-5, 10) and, with --field "
+                    "coherent, below the grid's lowest row (2 m); sets the default turbulence intensity "
+                    "1/ln(10 m/z0), the log profile and the en1991 length scale (default 0.01)"});
+    sweep->add_option("--field", w->field,
+                      "Wind field of every case (wind.field): series (default; one series at the reference point, "
+                      "delayed along the wind) or coherent (a spatially coherent 3-component field over the "
+                      "structure; docs/wind-loads.md, 'Coherent field')");
+    sweep->add_option("--shear-fluctuations", w->shearFluctuations,
+                      "true or false (wind.shear_fluctuations; --field series only): true (the case default) scales "
+                      "the whole wind vector with the profile factor, false the mean only (sigma_u the same at every "
+                      "height)");
     sweep->add_option("--seed", w->wind.seed, "Seed of the synthetic wind (default 1; the same for every case)")
         ->check(CLI::NonNegativeNumber);
     sweep->add_option("--budget", w->budget,
@@ -377,6 +417,13 @@ CommandRegistrar reg(60, [](CLI::App& app) {
         if (sweep->count("--budget")) w->wind.budget = campaign::parseBudget(w->budget);
         if (sweep->count("--budget-elevation")) w->wind.budgetElevationDeg = w->budgetElevation;
         if (sweep->count("--duration")) checkDurationOption(w->wind.durationS);
+        w->wind.spectrum = w->model.spectrum;
+        if (!w->model.profile.empty()) w->wind.profile = w->model.profile;
+        if (!w->model.lengthScaleLaw.empty()) w->wind.lengthScaleLaw = w->model.lengthScaleLaw;
+        if (w->model.hasRoughness()) w->wind.roughnessLengthM = w->model.getRoughness();
+        if (sweep->count("--field")) w->wind.field = w->field;
+        if (sweep->count("--shear-fluctuations"))
+            w->wind.shearFluctuations = campaign::parseBoolOption(w->shearFluctuations, "--shear-fluctuations");
         finishStudy(campaign::runWindSweep(w->study.options, w->wind), w->study.options.outDir);
     });
 });

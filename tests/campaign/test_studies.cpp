@@ -101,6 +101,112 @@ TEST(StudySweeps, WindSweepExpandsToTheProductWithTheGivenValues) {
     for (const auto& e : validateCases(sw)) EXPECT_EQ(e, "");
 }
 
+TEST(StudySweeps, WindModelOptionsSetTheirKeysInEveryCase) {
+    StudyOptions s;
+    s.modelPath = kModel;
+    WindSweepOptions w;
+    w.elevationsDeg = {20, 60};
+    w.speedsMs = {9};
+    w.anglesDeg = {0, 90};
+    w.durationS = 30;
+    w.settlingS = 5;
+    // Without the options: none of the keys, so an earlier sweep's folder resumes unchanged.
+    const std::string plain = windSweepText(s, w);
+    for (const char* key : {"field:", "profile:", "roughness_length_m:", "length_scale_law:", "shear_fluctuations:"})
+        EXPECT_EQ(plain.find(key), std::string::npos) << key;
+    // The coherent field with the EN 1991-1-4 laws.
+    w.field = "coherent";
+    w.profile = "log";
+    w.roughnessLengthM = 0.05;
+    w.lengthScaleLaw = "en1991";
+    Sweep sw = parseSweep(windSweepText(s, w), "wind-sweep.yaml", "/tmp");
+    ASSERT_EQ(sw.cases.size(), 4u);
+    for (const auto& c : sw.cases) {
+        const auto& wind = c.caseJson.at("wind");
+        EXPECT_EQ(wind.at("field"), "coherent");
+        EXPECT_EQ(wind.at("profile"), "log");
+        EXPECT_EQ(wind.at("roughness_length_m").get<double>(), 0.05);
+        EXPECT_EQ(wind.at("length_scale_law"), "en1991");
+        EXPECT_FALSE(wind.contains("shear_fluctuations"));
+    }
+    for (const auto& e : validateCases(sw)) EXPECT_EQ(e, "");
+    // The names as the case parser reads them, written in their canonical form (one case, one id).
+    WindSweepOptions u = w;
+    u.profile = "LOG";
+    u.lengthScaleLaw = "EN";
+    EXPECT_EQ(windSweepText(s, u), windSweepText(s, w));
+    // The single-series field with the shear on the mean only.
+    WindSweepOptions v = w;
+    v.field = "series";
+    v.profile = "power";
+    v.roughnessLengthM.reset();
+    v.lengthScaleLaw = "iec";
+    v.shearFluctuations = false;
+    sw = parseSweep(windSweepText(s, v), "wind-sweep.yaml", "/tmp");
+    ASSERT_EQ(sw.cases.size(), 4u);
+    for (const auto& c : sw.cases) {
+        const auto& wind = c.caseJson.at("wind");
+        EXPECT_EQ(wind.at("field"), "series");
+        EXPECT_EQ(wind.at("profile"), "power");
+        EXPECT_FALSE(wind.contains("roughness_length_m"));
+        EXPECT_EQ(wind.at("length_scale_law"), "iec");
+        EXPECT_EQ(wind.at("shear_fluctuations").get<bool>(), false);
+    }
+    for (const auto& e : validateCases(sw)) EXPECT_EQ(e, "");
+}
+
+TEST(StudySweeps, BadWindModelValuesAreRefusedNamingTheOption) {
+    StudyOptions s;
+    s.modelPath = kModel;
+    auto refusedFor = [&](const WindSweepOptions& bad) -> std::string {
+        try {
+            windSweepText(s, bad);
+        } catch (const InputError& e) {
+            return e.where() + ": " + e.reason();
+        }
+        return "accepted";
+    };
+    auto where = [&](const WindSweepOptions& bad) {
+        const std::string r = refusedFor(bad);
+        return r.substr(0, r.find(':'));
+    };
+    WindSweepOptions b;
+    b.field = "grid";
+    EXPECT_EQ(where(b), "--field");
+    b = {};
+    b.profile = "linear";
+    EXPECT_EQ(where(b), "--profile");
+    b = {};
+    b.lengthScaleLaw = "esdu";
+    EXPECT_EQ(where(b), "--length-scale-law");
+    for (double z0 : {std::nan(""), -0.1, 0.0, 1e-6, 10.0, 11.0, double(INFINITY)}) {
+        b = {};
+        b.roughnessLengthM = z0;
+        EXPECT_EQ(where(b), "--roughness-length") << z0;
+    }
+    b = {};
+    b.roughnessLengthM = 3;   // fine for the series field (below z_ref = 10 m)...
+    EXPECT_EQ(refusedFor(b), "accepted");
+    b.field = "coherent";     // ...not for the coherent one, whose grid starts at 2 m
+    EXPECT_NE(refusedFor(b).find("lowest row"), std::string::npos) << refusedFor(b);
+    b = {};
+    b.field = "coherent";
+    b.shearFluctuations = false;
+    EXPECT_EQ(where(b), "--shear-fluctuations");
+    b.field = "series";
+    EXPECT_EQ(refusedFor(b), "accepted");
+    EXPECT_TRUE(parseBoolOption("true", "--shear-fluctuations"));
+    EXPECT_FALSE(parseBoolOption("false", "--shear-fluctuations"));
+    for (const char* bad : {"", "yes", "0", "False", "true "}) {
+        try {
+            parseBoolOption(bad, "--shear-fluctuations");
+            ADD_FAILURE() << "accepted '" << bad << "'";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.where(), "--shear-fluctuations");
+        }
+    }
+}
+
 TEST(StudySweeps, ScanSweepRunsEachElevationWithoutAndWithFeedforward) {
     StudyOptions s;
     s.modelPath = kModel;
