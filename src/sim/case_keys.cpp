@@ -15,7 +15,7 @@ const std::vector<CaseKey>& caseKeys() {
         {"pose", CaseKeyKind::Section, {"azimuth_deg", "elevation_deg"}},
         {"duration_s", CaseKeyKind::Value, {}},
         {"settling_s", CaseKeyKind::Value, {}},
-        {"output", CaseKeyKind::Section, {"rate_hz", "frames_hz"}},
+        {"output", CaseKeyKind::Section, {"rate_hz", "frames_hz", "aero_channels"}},
         {"integrator", CaseKeyKind::Section, {"method", "accuracy", "max_step_s"}},
         {"solver", CaseKeyKind::Value, {}},
         {"modal", CaseKeyKind::Section, {"cutoff_hz"}},

@@ -142,6 +142,7 @@ CaseSpec parseCase(const YamlNode& root, const std::string& baseDir) {
         out->rejectUnknownKeys(caseSectionKeys("output"));
         c.output.rateHz = out->getDoubleIn("rate_hz", 0.0, 0.0, 1e6);
         c.output.framesHz = out->getDoubleIn("frames_hz", 25.0, 0.0, 1e4);
+        c.output.aeroChannels = out->getBool("aero_channels", true);
     }
     if (auto in = root.find("integrator")) {
         in->rejectUnknownKeys(caseSectionKeys("integrator"));

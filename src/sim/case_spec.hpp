@@ -45,6 +45,7 @@ struct ModalSettings {
 struct OutputSettings {
     double rateHz = 0;             // time-series rate; 0 = control sample rate
     double framesHz = 25;          // body coordinates for rendering; 0 = none
+    bool aeroChannels = true;      // wind cases: the aero_<body>_* force and moment channels (docs/case-format.md)
 };
 
 struct CaseSpec {

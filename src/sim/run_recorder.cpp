@@ -50,15 +50,18 @@ RunRecorder::RunRecorder(const PreparedCase& p, int frameNq)
     baseChannels_ = kChannels;
     if (p.wind && !p.model->aero.empty()) {
         // The wind at the reference point and the loads of every loaded body.
+        // output.aero_channels: false keeps the wind and drops the loads.
         const model::BuiltSystem& sys = p.telescope->built();
         wind_ = p.wind->field.get();
         windPoint_ = windReferencePointOf(sys);
-        aeroInput_ = std::make_unique<wind::AeroInput>();
-        aeroInput_->wind = wind_;
-        aeroInput_->settings = p.wind->aero;
-        const wind::AeroInput* in = aeroInput_.get();   // stays put if the recorder is moved
-        aeroLoads_ = std::make_unique<wind::AeroForce>(sys, [in](const SimTK::State&) { return in; });
-        aeroGroups_ = aeroLoads_->loadGroups();
+        if (p.spec.output.aeroChannels) {
+            aeroInput_ = std::make_unique<wind::AeroInput>();
+            aeroInput_->wind = wind_;
+            aeroInput_->settings = p.wind->aero;
+            const wind::AeroInput* in = aeroInput_.get();   // stays put if the recorder is moved
+            aeroLoads_ = std::make_unique<wind::AeroForce>(sys, [in](const SimTK::State&) { return in; });
+            aeroGroups_ = aeroLoads_->loadGroups();
+        }
         groupForce_.assign(aeroGroups_.size(), SimTK::Vec3(0));
         groupMoment_.assign(aeroGroups_.size(), SimTK::Vec3(0));
         for (const char* n : {"wind_speed", "wind_from_az", "wind_w"}) rec.names.push_back(n);
@@ -147,6 +150,7 @@ void RunRecorder::recordWind(const SampleValues& v, std::vector<std::vector<doub
     ch[c++].push_back(std::atan2(-w[1], -w[0]));   // where the horizontal wind comes from
     ch[c++].push_back(w[2]);
     const std::size_t n = aeroGroups_.size();
+    if (n == 0) return;   // output.aero_channels: false (or no loaded body)
     if (v.state) {
         aeroLoads_->calcGroupLoads(*v.state, groupForce_.data(), groupMoment_.data());
     } else if (v.aeroLoads) {

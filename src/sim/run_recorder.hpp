@@ -56,7 +56,8 @@ public:
     void record(long k, const SampleValues& v, bool diverged);
     /// Whether record(k, ...) writes the channels (output rate).
     bool wantsChannels(long k) const { return k % outputEvery_ == 0; }
-    /// Wind cases: the loaded bodies whose loads are recorded (AeroForce::loadGroups), else empty.
+    /// Wind cases: the loaded bodies whose loads are recorded (AeroForce::loadGroups), else empty
+    /// (also with output.aero_channels: false).
     const std::vector<std::string>& aeroGroups() const { return aeroGroups_; }
     /// The site point whose wind is recorded (wind cases).
     const SimTK::Vec3& windReferencePoint() const { return windPoint_; }

@@ -4,10 +4,16 @@
 // element evaluated on their own.
 #include <gtest/gtest.h>
 
+#include <H5Cpp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
 
+#include "src/common/error.hpp"
 #include "src/sim/prepare.hpp"
 #include "src/sim/run_case.hpp"
 #include "src/sim/run_directory.hpp"
@@ -27,6 +33,30 @@ sim::CaseSpec windCase(testing::TempDir& dir, const std::string& extra) {
                                               "settling_s: 4\nseed: 3\noutput: {frames_hz: 0, rate_hz: 20}\n" + extra +
                                               "wind: {source: synthetic, speed_ms: 9, angle_of_attack_deg: 30}\n");
     return sim::loadCase(p.string());
+}
+
+/// Every dataset of an HDF5 file by its path, as the bytes of its data.
+void collectDatasets(const H5::Group& g, const std::string& prefix, std::map<std::string, std::vector<char>>& out) {
+    for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
+        const std::string name = g.getObjnameByIdx(i);
+        const std::string path = prefix + "/" + name;
+        const H5O_type_t type = g.childObjType(name);
+        if (type == H5O_TYPE_GROUP) {
+            collectDatasets(g.openGroup(name), path, out);
+        } else if (type == H5O_TYPE_DATASET) {
+            const H5::DataSet ds = g.openDataSet(name);
+            std::vector<char> bytes(ds.getInMemDataSize());
+            if (!bytes.empty()) ds.read(bytes.data(), ds.getDataType());
+            out[path] = std::move(bytes);
+        }
+    }
+}
+
+std::map<std::string, std::vector<char>> readDatasets(const std::filesystem::path& file) {
+    std::map<std::string, std::vector<char>> out;
+    H5::H5File f(file.string(), H5F_ACC_RDONLY);
+    collectDatasets(f.openGroup("/"), "", out);
+    return out;
 }
 
 double mean(const std::vector<double>& x, std::size_t from) {
@@ -80,6 +110,60 @@ TEST(WindOutputs, RecordTheWindAtTheReferencePointAndTheLoadsPerBody) {
                                     [](const sim::ChannelInfo& ci) { return ci.name == "aero_bus_my"; });
     ASSERT_NE(units, rd.channels.end());
     EXPECT_EQ(units->unit, "N m");
+}
+
+// output.aero_channels: false drops the aero_<body>_* datasets and changes
+// nothing else: every other dataset of timeseries.h5 is the same to the bit,
+// for both solvers.
+TEST(WindOutputs, AeroChannelsFalseDropsTheLoadsAndKeepsEveryOtherDatasetBitForBit) {
+    testing::TempDir dir;
+    auto caseWith = [&](const std::string& name, const std::string& output, const std::string& solver) {
+        const auto p = dir.write(name + ".yaml",
+                                 "name: " + name + "\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+                                     "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 6\nsettling_s: 2\n"
+                                     "seed: 3\nsolver: " + solver + "\noutput: {frames_hz: 5, rate_hz: 50" + output +
+                                     "}\nwind: {source: synthetic, speed_ms: 9, angle_of_attack_deg: 30}\n");
+        return sim::loadCase(p.string());
+    };
+    for (const std::string solver : {"nonlinear", "modal"}) {
+        std::map<std::string, std::map<std::string, std::vector<char>>> files;
+        for (const std::string& variant : {std::string("on"), std::string("off")}) {
+            const sim::CaseSpec c =
+                caseWith(solver + "-" + variant, variant == "off" ? ", aero_channels: false" : "", solver);
+            EXPECT_EQ(c.output.aeroChannels, variant == "on");
+            const sim::CaseRun run = sim::runCase(c);
+            ASSERT_TRUE(run.result.ok()) << run.result.error;
+            const auto out = dir.path() / (solver + "-" + variant);
+            sim::writeRunDirectory(out.string(), c, run.result, run.provenance);
+            files[variant] = readDatasets(out / "timeseries.h5");
+        }
+        const auto &on = files["on"], &off = files["off"];
+        std::size_t aero = 0;
+        for (const auto& [path, bytes] : on) {
+            const bool isAero = path.rfind("/timeseries/aero_", 0) == 0;
+            const auto it = off.find(path);
+            if (isAero) {
+                ++aero;
+                EXPECT_EQ(it, off.end()) << solver << ": " << path << " is still written";
+                continue;
+            }
+            ASSERT_NE(it, off.end()) << solver << ": " << path << " is missing without the aero channels";
+            EXPECT_FALSE(bytes.empty()) << path;
+            EXPECT_TRUE(it->second == bytes) << solver << ": " << path << " differs";
+        }
+        EXPECT_EQ(aero, 6u * 11u) << solver;          // 6 per loaded body of the reference model
+        EXPECT_EQ(off.size() + aero, on.size()) << solver;
+        for (const char* kept : {"/timeseries/wind_speed", "/timeseries/wind_from_az", "/timeseries/wind_w",
+                                 "/timeseries/pe_el", "/frames/q"})
+            EXPECT_EQ(off.count(kept), 1u) << solver << ": " << kept;
+    }
+    // Not a bool: refused naming the key.
+    try {
+        caseWith("bad", ", aero_channels: 3", "nonlinear");
+        ADD_FAILURE() << "aero_channels: 3 accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("aero_channels"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
