@@ -21,7 +21,7 @@ using boresight::testing::TempDir;
 
 namespace {
 
-const std::string kModel = sourcePath("models/atlast50/atlast50.urdf");
+const std::string kModel = sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
 
 std::vector<std::string> sweepArgs(const std::string& out, const std::vector<std::string>& extra) {
     std::vector<std::string> a = {"wind",     "sweep", kModel,    "--elevations", "20",     "--speeds", "9",

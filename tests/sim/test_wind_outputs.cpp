@@ -117,9 +117,10 @@ TEST(WindOutputs, RecordTheWindAtTheReferencePointAndTheLoadsPerBody) {
 // for both solvers.
 TEST(WindOutputs, AeroChannelsFalseDropsTheLoadsAndKeepsEveryOtherDatasetBitForBit) {
     testing::TempDir dir;
+    const std::string model = sourcePath("models/atlast50-lumped/atlast50-lumped.urdf");
     auto caseWith = [&](const std::string& name, const std::string& output, const std::string& solver) {
         const auto p = dir.write(name + ".yaml",
-                                 "name: " + name + "\nmodel: " + sourcePath("models/atlast50/atlast50.urdf") +
+                                 "name: " + name + "\nmodel: " + model +
                                      "\npose: {azimuth_deg: 0, elevation_deg: 20}\nduration_s: 6\nsettling_s: 2\n"
                                      "seed: 3\nsolver: " + solver + "\noutput: {frames_hz: 5, rate_hz: 50" + output +
                                      "}\nwind: {source: synthetic, speed_ms: 9, angle_of_attack_deg: 30}\n");
