@@ -423,10 +423,17 @@ def build(p, outdir):
     def parallel(mass, r2):
         return mass * r2
 
-    I_el = (links["el_structure"]["I"][1] + parallel(me, 3.0 ** 2 + 3.0 ** 2)
-            + links["bus"]["I"][1] + parallel(mbus, (xv + bus_com_x) ** 2)
+    if flexible:   # the hub link and the superelement (inertia from its FE mesh)
+        mh = links["bus"]["mass"]
+        bus_I_el = (links["bus"]["I"][1] + parallel(mh, (xv + links["bus"]["com"][0]) ** 2)
+                    + bus["I_diameter"] + parallel(bus["mass"], (xv + bus["com_S"][2]) ** 2))
+        bus_I_axis = links["bus"]["I"][0] + bus["I_axis"]
+    else:
+        bus_I_el = links["bus"]["I"][1] + parallel(mbus, (xv + bus_com_x) ** 2)
+        bus_I_axis = links["bus"]["I"][0]
+    I_el = (links["el_structure"]["I"][1] + parallel(me, 3.0 ** 2 + 3.0 ** 2) + bus_I_el
             + parallel(mm2, (xv + d) ** 2) + parallel(m_cw, cw_x ** 2) + 4 * parallel(leg_mass, 10.0 ** 2))
-    I_az = (links["az_structure"]["I"][2] + links["bus"]["I"][0] + links["el_structure"]["I"][2]
+    I_az = (links["az_structure"]["I"][2] + bus_I_axis + links["el_structure"]["I"][2]
             + 2 * parallel(mc + n_mass, p["nasmyth_y"] ** 2) + parallel(mb, p["bearing_y"] ** 2))
     frac = p["motor_inertia_fraction"]
     acc_az = math.radians(1.0) / math.cos(math.radians(45.0))   # 1 deg/s^2 on sky at EL 45
@@ -643,7 +650,8 @@ def build(p, outdir):
                    leg_length=leg_len, nasmyth_girder_mass=n_mass, I_az_estimate=I_az, I_el_estimate=I_el,
                    leg_Iy=leg_Iy, leg_Iz=leg_Iz, nasmyth_Iz=n_Iz_horizontal, counterweight_z=cw_z)
     if flexible:
-        summary.update(bus_superelement_mass=bus["mass"], bus_chord_steel_mass=bus["steel"],
+        summary.update(bus_superelement_mass=bus["mass"], bus_superelement_inertia_axis=bus["I_axis"],
+                       bus_superelement_inertia_diameter=bus["I_diameter"], bus_chord_steel_mass=bus["steel"],
                        bus_nonstructural_per_length=bus["added"], bus_superelement_com_x=bus["com_S"][2],
                        bus_fe_nodes=len(bus["nodes"]) + 1, bus_fe_elements=len(bus["elements"]),
                        bus_sections={k: dict(zip(("area", "iy", "iz", "j"), v)) for k, v in bus["cards"].items()})
@@ -730,14 +738,26 @@ def bus_fe(p, f1, legs):
     added = (m_se - steel) / length
     if added < 0:
         raise SystemExit("BUS steel (%.0f t) exceeds m_bus - m_bus_hub (%.0f t)" % (steel / 1e3, m_se / 1e3))
-    first = (0.0, 0.0, 0.0)
+    rods = []   # (mass, midpoint in S, unit direction, length)
     for name, n0, n1, card in elements:
         L = norm(sub(pos[n1], pos[n0]))
         rho = HUB_CONE_DENSITY if card == "bus_hub_spoke" else STEEL["density"]
         me = (rho * cards[card][0] + (0.0 if card == "bus_hub_spoke" else added)) * L
-        first = add(first, scale(add(pos[n0], pos[n1]), 0.5 * me))
+        rods.append((me, scale(add(pos[n0], pos[n1]), 0.5), unit(sub(pos[n1], pos[n0])), L))
+    com = scale(tuple(sum(mm * c[i] for mm, c, _, _ in rods) for i in range(3)), 1.0 / m_se)
+    # Central inertia in S axes: each element a uniform rod (m L^2 / 12 across
+    # it) at its midpoint.
+    I = [[0.0] * 3 for _ in range(3)]
+    for mm, c, e, L in rods:
+        r = sub(c, com)
+        for i in range(3):
+            for j in range(3):
+                delta = 1.0 if i == j else 0.0
+                I[i][j] += mm * L * L / 12.0 * (delta - e[i] * e[j]) + mm * (dot(r, r) * delta - r[i] * r[j])
+    # S -> BUS axes: BUS x = S z, BUS y = S y, BUS z = -S x (principal moments
+    # of the axisymmetric mesh: about the axis, and about a diameter).
     return dict(nodes=nodes, hub=hub, elements=elements, cards=cards, added=added, steel=steel, mass=m_se,
-                com_S=scale(first, 1.0 / m_se), radii=radii, nr=nr)
+                com_S=com, radii=radii, nr=nr, I_axis=I[2][2], I_diameter=0.5 * (I[0][0] + I[1][1]))
 
 
 def write_bus_superelement(w, p, fe, legs):

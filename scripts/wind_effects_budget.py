@@ -38,12 +38,14 @@ def main():
     ap.add_argument("--out", default="wind-effects")
     ap.add_argument("--solver", default="modal", choices=["modal", "nonlinear"])
     ap.add_argument("--duration", type=float, default=1000.0)
+    ap.add_argument("--model", default=os.path.join(ROOT, "models", "atlast50", "atlast50.urdf"),
+                    help="model file (docs/wind-loads.md's table: the rigid-BUS models/atlast50-lumped)")
     ap.add_argument("variants", nargs="*", help="subset of: " + ", ".join(VARIANTS))
     a = ap.parse_args()
     unknown = [v for v in a.variants if v not in VARIANTS]
     if unknown:
         sys.exit("wind_effects_budget.py: unknown variant(s) %s (known: %s)" % (", ".join(unknown), ", ".join(VARIANTS)))
-    model = os.path.join(ROOT, "models", "atlast50", "atlast50.urdf")
+    model = os.path.abspath(a.model)
     os.makedirs(a.out, exist_ok=True)
     print("| variant | " + " | ".join("%g m/s mean / worst" % v for v in SPEEDS) + " |")
     print("|---|" + "---|" * len(SPEEDS))

@@ -814,10 +814,10 @@
     <child_origin xyz="0 0 0" rpy="0 -0 0"/>
   </bs:beam>
   <!-- Two-mass drives, load-side units: reflected motor inertia, drive stiffness, damping. -->
-  <bs:drive joint="az" axis="az" motor_inertia="7.34037e+07" stiffness="2.66388e+11" damping="3.95513e+08" torque_limit="2.7177e+07"
+  <bs:drive joint="az" axis="az" motor_inertia="1.05598e+08" stiffness="2.66388e+11" damping="4.74384e+08" torque_limit="3.90967e+07"
              acceleration_limit="0.03490658504"/>
   <bs:encoder joint="az" side="load"/>
-  <bs:drive joint="el" axis="el" motor_inertia="3.41617e+07" stiffness="6e+11" damping="4.0494e+08" torque_limit="8.94351e+06"
+  <bs:drive joint="el" axis="el" motor_inertia="5.41216e+07" stiffness="6e+11" damping="5.0969e+08" torque_limit="1.4169e+07"
              acceleration_limit="0.02617993878"/>
   <bs:encoder joint="el" side="load"/>
   <!-- Aerodynamic coefficients. Dish: solid paraboloid, coefficients against the angle between the

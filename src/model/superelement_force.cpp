@@ -1,6 +1,7 @@
 #include "src/model/superelement_force.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace boresight::model {
 
@@ -60,23 +61,43 @@ SuperelementForces::SuperelementForces(const SimTK::SimbodyMatterSubsystem& matt
     f_.resize(n);
 }
 
+const std::vector<std::pair<int, int>>& SuperelementForces::coordinateIndices(const SimTK::State& s,
+                                                               const SuperelementInfo& se) const {
+    const std::size_t e = static_cast<std::size_t>(&se - elements_.data());
+    if (indices_.size() != elements_.size()) indices_.assign(elements_.size(), {});
+    std::vector<std::pair<int, int>>& ix = indices_[e];
+    if (ix.size() != se.modeBodies.size()) {
+        // Once (the first call after the Model stage; no allocation afterwards).
+        ix.resize(se.modeBodies.size());
+        for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
+            const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(se.modeBodies[j]);
+            if (mb.getNumQ(s) != 1 || mb.getNumU(s) != 1)
+                throw std::logic_error("superelement '" + se.name + "': a mode body is not on a 1-DOF mobilizer");
+            ix[j] = {mb.getFirstQIndex(s), mb.getFirstUIndex(s)};
+        }
+    }
+    return ix;
+}
+
 void SuperelementForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
     for (const SuperelementInfo& se : elements_) {
         const Eigen::Index nm = static_cast<Eigen::Index>(se.modeBodies.size());
         auto z = z_.head(nm), zdot = zdot_.head(nm), f = f_.head(nm);
+        const SimTK::Vector& q = s.getQ();
+        const SimTK::Vector& u = s.getU();
+        const std::vector<std::pair<int, int>>& ix = coordinateIndices(s, se);
         for (Eigen::Index j = 0; j < nm; ++j) {
-            const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(se.modeBodies[static_cast<std::size_t>(j)]);
-            const double scale = se.realisation.modes[static_cast<std::size_t>(j)].scale;
-            z(j) = scale * mb.getOneQ(s, 0);
-            zdot(j) = scale * mb.getOneU(s, 0);
+            const std::size_t jj = static_cast<std::size_t>(j);
+            const double scale = se.realisation.modes[jj].scale;
+            z(j) = scale * q[ix[jj].first];
+            zdot(j) = scale * u[ix[jj].second];
         }
         f.noalias() = se.realisation.K * z;
         f.noalias() += se.realisation.D * zdot;
         for (Eigen::Index j = 0; j < nm; ++j) {
             const std::size_t jj = static_cast<std::size_t>(j);
-            const int u = matter_.getMobilizedBody(se.modeBodies[jj]).getFirstUIndex(s);
-            mobilityForces[u] -= se.realisation.modes[jj].scale * f(j);
+            mobilityForces[ix[jj].second] -= se.realisation.modes[jj].scale * f(j);
         }
     }
 }

@@ -9,6 +9,8 @@
 // of the whole body at any orientation produces no elastic force.
 #include <Simbody.h>
 
+#include <utility>
+
 #include <Eigen/Dense>
 
 #include <string>
@@ -63,8 +65,13 @@ public:
 private:
     const SimTK::SimbodyMatterSubsystem& matter_;
     const std::vector<SuperelementInfo>& elements_;  // owned by the BuiltSystem
+    /// The system-wide (q, u) indices of each of `se`'s mode coordinates (a
+    /// 1-DOF mobilizer each), found at the first call.
+    const std::vector<std::pair<int, int>>& coordinateIndices(const SimTK::State& s,
+                                                              const SuperelementInfo& se) const;
     // Work space of calcForce (one BuiltSystem is driven by one thread at a time).
     mutable Eigen::VectorXd z_, zdot_, f_;
+    mutable std::vector<std::vector<std::pair<int, int>>> indices_;
 };
 
 }  // namespace boresight::model
