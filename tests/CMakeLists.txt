@@ -2,7 +2,7 @@
 # executable per module (tests_<module>), registered with ctest.
 set(BORESIGHT_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
 
-add_library(boresight_test_support STATIC support/test_util.cpp support/reference_model.cpp)
+add_library(boresight_test_support STATIC support/test_util.cpp support/reference_model.cpp support/dish_model.cpp)
 target_include_directories(boresight_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boresight_test_support PUBLIC boresight)
 # The source folder is compiled into the test support and the benchmarks only,

@@ -1,9 +1,15 @@
 #include "wind/aero.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "src/common/error.hpp"
+#include "src/common/format.hpp"
+#include "src/model/superelement_force.hpp"
+#include "src/pointing/paraboloid_fit.hpp"
 
 namespace boresight::wind {
 
@@ -89,6 +95,112 @@ std::vector<DishPanel> makeDishPanels(const model::AeroSpec& a) {
     return panels;
 }
 
+std::vector<DishPanel> makePointPanels(const model::AeroSpec& a, const std::vector<Vec3>& p_A,
+                                       const std::vector<double>& areas) {
+    const std::size_t n = p_A.size();
+    if (areas.size() != n) throw std::invalid_argument("one aperture area per point is needed");
+    double A = 0, cy = 0, cz = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        A += areas[i];
+        cy += areas[i] * p_A[i][1];
+        cz += areas[i] * p_A[i][2];
+    }
+    if (!(A > 0)) throw std::invalid_argument("the points have no aperture area");
+    const double by = cy / A, bz = cz / A;   // area centroid rbar
+    double jyy = 0, jzz = 0, jyz = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double y = p_A[i][1] - by, z = p_A[i][2] - bz;
+        jyy += areas[i] * y * y;
+        jzz += areas[i] * z * z;
+        jyz += areas[i] * y * z;
+    }
+    const double det = jyy * jzz - jyz * jyz;
+    if (!(det > 1e-12 * (jyy + jzz) * (jyy + jzz)))
+        throw std::invalid_argument("the points do not span the aperture plane (they lie on a line): the moment "
+                                    "cannot be carried by their forces");
+    std::vector<DishPanel> panels(n);
+    double H = 0;   // sum a_i h_i
+    for (std::size_t i = 0; i < n; ++i) {
+        DishPanel& p = panels[i];
+        const double y = p_A[i][1] - by, z = p_A[i][2] - bz;
+        const Vec3 m = areas[i] / det * Vec3(0, jzz * y - jyz * z, -jyz * y + jyy * z);   // m_i, 1/m
+        p.p_AP = p_A[i];
+        p.apertureArea = areas[i];
+        p.area = areas[i] - (m[1] * cy + m[2] * cz);
+        p.w_A = a.area * a.length * m;
+        p.u_A = m;   // scaled by H below
+        H += p.area * p_A[i][0];
+    }
+    for (DishPanel& p : panels) p.u_A *= H;
+    return panels;
+}
+
+OutputPointPanels resolveOutputPointPanels(const model::BuiltSystem& sys, const model::AeroSpec& a) {
+    const model::ModelSpec& spec = sys.spec();
+    const std::string where = "line " + std::to_string(a.line) + ": <bs:aero link=\"" + a.link + "\" superelement=\"" +
+                              a.superelement + "\">";
+    OutputPointPanels r;
+    r.superelement = sys.superelements.size();
+    std::string known;
+    for (std::size_t i = 0; i < sys.superelements.size(); ++i) {
+        if (sys.superelements[i].name == a.superelement && r.superelement == sys.superelements.size())
+            r.superelement = i;
+        known += (known.empty() ? "" : ", ") + sys.superelements[i].name;
+    }
+    if (r.superelement == sys.superelements.size())
+        throw InputError(spec.file, where,
+                         "no superelement named '" + a.superelement + "'" +
+                             (known.empty() ? " (the model has none)" : " (known: " + known + ")"));
+    const model::SuperelementInfo& se = sys.superelements[r.superelement];
+    if (se.link != a.link)
+        throw InputError(spec.file, where,
+                         "superelement '" + se.name + "' has the reference link '" + se.link +
+                             "' but the dish element is on link '" + a.link +
+                             "': its output points must deform relative to the aero frame's link");
+    if (se.modeBodies.size() > static_cast<std::size_t>(kMaxOutputPanelModes))
+        throw InputError(spec.file, where,
+                         "superelement '" + se.name + "' keeps " + std::to_string(se.modeBodies.size()) +
+                             " modes; output-point wind loads support at most " + std::to_string(kMaxOutputPanelModes));
+    const SimTK::Transform X_AF = ~a.X_LA * se.X_LF;
+    const double R = std::sqrt(a.area / M_PI);
+    std::vector<Vec3> p_A, inPlane;
+    for (std::size_t k = 0; k < se.realisation.outputNames.size(); ++k) {
+        const std::string& name = se.realisation.outputNames[k];
+        if (fnmatch(a.outputs.c_str(), name.c_str(), 0) != 0) continue;
+        const Vec3 p = X_AF * se.realisation.outputPositions_F[k];
+        const double rho = std::sqrt(p[1] * p[1] + p[2] * p[2]);
+        if (rho > R * (1 + 1e-9))
+            throw InputError(spec.file, where,
+                             "output point '" + name + "' lies " + formatGeneral(rho) +
+                                 " m from the dish axis x_A, outside the aperture (radius sqrt(area/pi) = " +
+                                 formatGeneral(R) + " m)");
+        r.outputs.push_back(static_cast<int>(k));
+        r.names.push_back(name);
+        p_A.push_back(p);
+        inPlane.push_back(Vec3(p[1], p[2], 0));
+    }
+    if (r.outputs.empty())
+        throw InputError(spec.file, where, "no output point of superelement '" + se.name + "' matches outputs=\"" +
+                                               a.outputs + "\"");
+    std::vector<double> w = pointing::apertureAreaWeights(inPlane, 2 * R);
+    double sum = 0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        if (!(w[i] > 0))
+            throw InputError(spec.file, where,
+                             "output point '" + r.names[i] +
+                                 "' gets no share of the aperture (another point at the same place in the aperture "
+                                 "plane?); narrow outputs=\"" + a.outputs + "\"");
+        sum += w[i];
+    }
+    for (double& x : w) x *= a.area / sum;   // the shares sum to the dish area exactly
+    try {
+        r.panels = makePointPanels(a, p_A, w);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(spec.file, where, e.what());
+    }
+    return r;
+}
+
 Vec3 calcDishPanelForce(const model::AeroSpec& a, const DishPanel& panel, const SimTK::Rotation& R_GA, const Vec3& v,
                         double rho) {
     const double speed = v.norm();
@@ -99,8 +211,8 @@ Vec3 calcDishPanelForce(const model::AeroSpec& a, const DishPanel& panel, const 
     const double theta = calcDishAngle(R_GA, dir, x, n);
     double c[kMaxAeroCoefficients];
     interpolateCoefficients(a, theta, c);
-    const Vec3 w = R_GA * panel.w_A;
-    return q * (panel.area * c[0] - c[2] * (~w * n)) * x + q * panel.area * c[1] * n;
+    const Vec3 w = R_GA * panel.w_A, u = R_GA * panel.u_A;
+    return q * (panel.area * c[0] - c[2] * (~w * n) + c[1] * (~u * n)) * x + q * panel.area * c[1] * n;
 }
 
 void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, const Vec3& v, double rho, Vec3& force,
@@ -163,7 +275,14 @@ void AeroForce::addElements() {
             e.body = sys_.linkBodies.at(a.link);
             e.X_BA = a.X_LA;
             g.body = e.body;
-            if (a.kind == model::AeroKind::Dish && a.rings * a.sectors > 1) {
+            if (a.kind == model::AeroKind::Dish && !a.superelement.empty()) {
+                OutputPointPanels op = resolveOutputPointPanels(sys_, a);
+                const model::SuperelementInfo& se = sys_.superelements[op.superelement];
+                e.superelement = static_cast<int>(op.superelement);
+                e.outputs = std::move(op.outputs);
+                e.panels = std::move(op.panels);
+                for (int k : e.outputs) e.p_BP.push_back(se.X_LF * se.realisation.outputPositions_F[k]);
+            } else if (a.kind == model::AeroKind::Dish && a.rings * a.sectors > 1) {
                 e.panels = makeDishPanels(a);
                 for (const DishPanel& p : e.panels) e.p_BP.push_back(e.X_BA * p.p_AP);
             }
@@ -178,8 +297,9 @@ void AeroForce::addElements() {
     }
 }
 
-template <class Point, class Torque>
-void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque) const {
+template <class Point, class Torque, class Output>
+void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque,
+                           Output&& output) const {
     const WindField& wind = *in.wind;
     const AeroSettings& settings = in.settings;
     const double t = s.getTime();
@@ -205,6 +325,39 @@ void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& p
         }
         const SimTK::MobilizedBody& mb = sys_.matter.getMobilizedBody(e.body);
         const SimTK::Transform X_GA = mb.getBodyTransform(s) * e.X_BA;
+        if (e.superelement >= 0) {
+            // Each output point at its deformed place, with the wind there and
+            // its velocity: the reference body's (v + w x r) plus the elastic
+            // velocity T_k zeta' of the Craig-Bampton recovery.
+            const model::SuperelementInfo& se = sys_.superelements[static_cast<std::size_t>(e.superelement)];
+            const int nm = static_cast<int>(se.modeBodies.size());
+            double z[kMaxOutputPanelModes], zd[kMaxOutputPanelModes];
+            for (int j = 0; j < nm; ++j) {
+                const SimTK::MobilizedBody& m = sys_.matter.getMobilizedBody(se.modeBodies[static_cast<std::size_t>(j)]);
+                const double scale = se.realisation.modes[static_cast<std::size_t>(j)].scale;
+                z[j] = scale * m.getOneQ(s, 0);
+                zd[j] = scale * m.getOneU(s, 0);
+            }
+            const Eigen::MatrixXd& T = se.realisation.outputShapes;
+            const SimTK::Transform& X_GB = mb.getBodyTransform(s);
+            const SimTK::Rotation& R_BF = se.X_LF.R();
+            const SimTK::Rotation R_GF = X_GB.R() * R_BF;
+            for (std::size_t i = 0; i < e.panels.size(); ++i) {
+                const int k = e.outputs[i];
+                Vec3 u_F(0), ud_F(0);
+                for (int j = 0; j < nm; ++j)
+                    for (int c = 0; c < 3; ++c) {
+                        u_F[c] += T(6 * k + c, j) * z[j];
+                        ud_F[c] += T(6 * k + c, j) * zd[j];
+                    }
+                const Vec3 p_B = e.p_BP[i] + R_BF * u_F;
+                const Vec3 p_G = X_GB * p_B;
+                Vec3 v = wind.velocity(p_G, t);
+                if (settings.relativeVelocity) v -= mb.findStationVelocityInGround(s, p_B) + R_GF * ud_F;
+                output(e.group, se, k, p_G, calcDishPanelForce(a, e.panels[i], X_GA.R(), v, rho));
+            }
+            continue;
+        }
         if (!e.panels.empty()) {
             // Each panel with the wind and the body velocity (v + w x r) at its centroid.
             const SimTK::Transform& X_GB = mb.getBodyTransform(s);
@@ -226,7 +379,7 @@ void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& p
 }
 
 void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& F, SimTK::Vector_<Vec3>&,
-                          SimTK::Vector&) const {
+                          SimTK::Vector& mobilityForces) const {
     const AeroInput* in = source_(s);
     if (!in || !in->wind) return;
     visitLoads(
@@ -234,7 +387,10 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
         [&](int, const SimTK::MobilizedBody& mb, const Vec3& p_B, const Vec3&, const Vec3& f) {
             mb.applyForceToBodyPoint(s, p_B, f, F);
         },
-        [&](int, const SimTK::MobilizedBody& mb, const Vec3& m) { mb.applyBodyTorque(s, m, F); });
+        [&](int, const SimTK::MobilizedBody& mb, const Vec3& m) { mb.applyBodyTorque(s, m, F); },
+        [&](int, const model::SuperelementInfo& se, int k, const Vec3&, const Vec3& f) {
+            model::applyOutputPointForce(sys_.matter, se, s, k, f, F, mobilityForces);
+        });
 }
 
 void AeroForce::calcGroupLoads(const SimTK::State& s, Vec3* force, Vec3* moment) const {
@@ -249,13 +405,19 @@ void AeroForce::calcGroupLoads(const SimTK::State& s, Vec3* force, Vec3* moment)
             force[g] += f;
             moment[g] += SimTK::cross(p_G - p_GR, f);
         },
-        [&](int g, const SimTK::MobilizedBody&, const Vec3& m) { moment[g] += m; });
+        [&](int g, const SimTK::MobilizedBody&, const Vec3& m) { moment[g] += m; },
+        [&](int g, const model::SuperelementInfo&, int, const Vec3& p_G, const Vec3& f) {
+            const Group& gr = groups_[static_cast<std::size_t>(g)];
+            const Vec3 p_GR = sys_.matter.getMobilizedBody(gr.body).findStationLocationInGround(s, gr.p_BR);
+            force[g] += f;
+            moment[g] += SimTK::cross(p_G - p_GR, f);
+        });
 }
 
 Vec3 AeroForce::totalForce(const SimTK::State& s) const {
     SimTK::Vector_<SimTK::SpatialVec> F(sys_.matter.getNumBodies(), SimTK::SpatialVec(Vec3(0), Vec3(0)));
     SimTK::Vector_<Vec3> particles;
-    SimTK::Vector mob;
+    SimTK::Vector mob(s.getNU(), 0.0);
     calcForce(s, F, particles, mob);
     Vec3 total(0);
     for (int i = 0; i < F.size(); ++i) total += F[i][1];

@@ -9,7 +9,10 @@
 //   dish   : theta = angle between -e and the axis x_A; n = unit part of e
 //            normal to x_A;  F = q A (cx(theta) x_A + cn(theta) n),
 //            M = q A L cm(theta) (x_A x n); with rings x sectors panels each
-//            panel takes its share with its own wind (DishPanel)
+//            panel takes its share with its own wind (DishPanel); on a
+//            superelement's output points (superelement="...") each point
+//            is a panel that moves with the deformed structure and loads
+//            its modes (applyOutputPointForce)
 //   bluff  : beta = direction the wind comes from in the aero frame's x-y
 //            plane; F_A = q A (cx, cy, cz)(beta), M_A = q A L (cmx, cmy, cmz)(beta)
 //   member : per beam element of length l, cross-flow drag of the velocity
@@ -56,16 +59,55 @@ void calcElementLoad(const model::AeroSpec& a, const SimTK::Rotation& R_GA, cons
 /// the panels, in the aperture plane): in a uniform wind the panel forces add
 /// up to the dish force and their moment about the reference point to the
 /// dish moment q A L cm (x_A x n), exactly.
+///
+/// Panels at the output points of a superelement (makePointPanels) follow
+/// the same rule with two generalised weights, so that the sums stay exact
+/// for points that are neither centred nor in one plane:
+///   F_i = q (a_i cx(theta) - cm(theta) (w_i . n) + cn(theta) (u_i . n)) x_A + q a_i cn(theta) n
+/// (rings x sectors panels: a_i = A_i, u_i = 0).
 struct DishPanel {
-    SimTK::Vec3 p_AP{0};   // centroid r_i, aero frame, m (x = 0)
-    double area = 0;       // A_i, m^2
+    SimTK::Vec3 p_AP{0};   // load point r_i, aero frame, m (rings x sectors: x = 0)
+    double area = 0;       // a_i, m^2 (rings x sectors: A_i)
     SimTK::Vec3 w_A{0};    // moment weight w_i, aero frame, m^2
+    SimTK::Vec3 u_A{0};    // normal-force lever weight u_i, aero frame, m^2 (rings x sectors: 0)
+    double apertureArea = 0;  // A_i, the point's share of the aperture, m^2
 };
 /// The rings x sectors equal-area panels of a dish element (annuli of equal
 /// area, each cut into equal sectors, the first sector centred at +y_A).
 /// rings = sectors = 1: one panel, the whole disc at the reference point,
 /// w = 0 (the moment is then applied as a torque: calcElementLoad).
 std::vector<DishPanel> makeDishPanels(const model::AeroSpec& a);
+/// Panels at the points p_A (aero frame; any x_A) with the aperture areas
+/// A_i (> 0, summing to the dish area A): with r_i the in-plane (y_A, z_A)
+/// part of p_A, h_i its x_A part, c = sum A_i r_i, rbar = c / A,
+/// J_c = sum A_i (r_i - rbar)(r_i - rbar)^T and m_i = A_i J_c^-1 (r_i - rbar):
+///   a_i = A_i - m_i . c,  w_i = A L m_i,  u_i = (sum_j a_j h_j) m_i
+/// (docs/wind-loads.md, "Panels on a superelement"). In a uniform wind the
+/// panel forces at p_A add up to the dish force and their moment about the
+/// reference point to the dish moment, exactly. std::invalid_argument if the
+/// points do not span the aperture plane (J_c singular) or the sizes differ.
+std::vector<DishPanel> makePointPanels(const model::AeroSpec& a, const std::vector<SimTK::Vec3>& p_A,
+                                       const std::vector<double>& apertureAreas);
+
+/// The load points of a dish element with superelement="..." (AeroSpec::
+/// superelement): the matching output points of that superelement, each a
+/// panel at its undeformed position, with its share of the aperture by the
+/// area weighting of the deformed-M1 fit (pointing::apertureAreaWeights).
+struct OutputPointPanels {
+    std::size_t superelement = 0;      // index in BuiltSystem::superelements
+    std::vector<int> outputs;          // output point of each panel
+    std::vector<std::string> names;    // their names
+    std::vector<DishPanel> panels;     // makePointPanels of the undeformed points
+};
+/// Most modes of a superelement that carries output-point loads (the force
+/// element keeps its modal coordinates on the stack).
+inline constexpr int kMaxOutputPanelModes = 512;
+/// InputError (model file, the bs:aero line, reason) for an unknown
+/// superelement (the known ones listed), one on another link, no output
+/// matching `outputs`, a point outside the aperture disc or without aperture
+/// area, points that do not span the aperture, too many modes.
+OutputPointPanels resolveOutputPointPanels(const model::BuiltSystem& sys, const model::AeroSpec& a);
+
 /// Force (N, site frame, at the panel centroid) of one panel of a dish with
 /// more than one panel, for the relative air velocity v (site frame) at the
 /// centroid. Allocates nothing.
@@ -93,7 +135,7 @@ public:
     /// The wind of each state from `source` (a run's data).
     AeroForce(const model::BuiltSystem& sys, AeroInputSource source);
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                   SimTK::Vector&) const override;
+                   SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
 
@@ -117,7 +159,9 @@ private:
         SimTK::Transform X_BA;
         const model::BeamLayout* beam = nullptr;
         std::vector<DishPanel> panels;        // dish with more than one panel, else empty
-        std::vector<SimTK::Vec3> p_BP;        // their centroids on the body, body frame
+        std::vector<SimTK::Vec3> p_BP;        // their centroids on the body (output points: undeformed), body frame
+        int superelement = -1;                // dish on output points: index in BuiltSystem::superelements
+        std::vector<int> outputs;             // and the output point of each panel
         int group = 0;
     };
     struct Group {
@@ -125,10 +169,13 @@ private:
         SimTK::Vec3 p_BR{0};                  // reference point on the body, body frame
     };
     void addElements();
-    /// Calls point(body, station p_B, p_G, force) for every point force and
-    /// torque(body, torque) for every torque, with the element's group.
-    template <class Point, class Torque>
-    void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque) const;
+    /// Calls point(body, station p_B, p_G, force) for every point force,
+    /// torque(body, torque) for every torque and output(superelement, output
+    /// point k, p_G, force) for every force at a superelement's output point
+    /// (p_G deformed), with the element's group.
+    template <class Point, class Torque, class Output>
+    void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque,
+                    Output&& output) const;
     const model::BuiltSystem& sys_;
     std::shared_ptr<const WindField> fixedWind_;  // the one-wind constructor's
     AeroInput fixed_;

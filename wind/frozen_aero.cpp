@@ -43,8 +43,30 @@ FrozenAeroLoads::FrozenAeroLoads(const model::BuiltSystem& sys, const SimTK::Sta
         const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(body);
         const SimTK::Transform X_GA = mb.getBodyTransform(s) * a.X_LA;
         const int n = static_cast<int>(std::count_if(links_.begin(), links_.end(), [&](const LinkElement& l) {
-            return stations_[l.station].body == body;
-        }));
+                          return stations_[l.station].body == body;
+                      }) +
+                      std::count_if(points_.begin(), points_.end(), [&](const PointElement& l) {
+                          return stations_[l.station].body == body;
+                      }));
+        if (a.kind == model::AeroKind::Dish && !a.superelement.empty()) {
+            OutputPointPanels op = resolveOutputPointPanels(sys, a);
+            const model::SuperelementInfo& se = sys.superelements[op.superelement];
+            const int group = groupOf(a.link, mb.getBodyOriginLocation(s));
+            PointElement pe{&a, static_cast<int>(stations_.size()), X_GA.R(), static_cast<int>(windPoints_.size()),
+                            std::move(op.panels)};
+            for (std::size_t i = 0; i < op.outputs.size(); ++i) {
+                const int k = op.outputs[i];
+                const Vec3 p_BS = se.X_LF * se.realisation.outputPositions_F[static_cast<std::size_t>(k)];
+                const Vec3 p_GS = mb.findStationLocationInGround(s, p_BS);
+                Station st{a.link + "/aero" + std::to_string(n) + "/" + op.names[i], body, p_BS, p_GS, false, 0.0, group};
+                st.superelement = static_cast<int>(op.superelement);
+                st.output = k;
+                stations_.push_back(st);
+                windPoints_.push_back(p_GS);
+            }
+            points_.push_back(std::move(pe));
+            continue;
+        }
         LinkElement le{&a, static_cast<int>(stations_.size()), X_GA.R(), static_cast<int>(windPoints_.size()), {}, {}};
         double lever = 0;
         if (a.kind == model::AeroKind::Dish && a.rings * a.sectors > 1) {
@@ -98,6 +120,17 @@ void FrozenAeroLoads::calc(const WindAt& windAt, const AeroSettings& settings, c
         for (int i = 0; i < 3; ++i) {
             out[i] += force[i];
             out[3 + i] += torque[i];
+        }
+    }
+    for (const PointElement& e : points_) {
+        // Each output point with its own wind and velocity (the station's: the
+        // caller's velocity of the point includes its elastic part).
+        for (std::size_t i = 0; i < e.panels.size(); ++i) {
+            const int st = e.station + static_cast<int>(i);
+            Vec3 v = windAt(e.windPoint + static_cast<int>(i));
+            if (relative) v -= stationVelocity[st];
+            const Vec3 f = calcDishPanelForce(*e.spec, e.panels[i], e.R_GA, v, rho);
+            for (int c = 0; c < 3; ++c) loads[6 * st + c] += f[c];
         }
     }
     for (const Segment& g : segments_) {

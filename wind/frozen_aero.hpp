@@ -9,7 +9,12 @@
 // panels: the resultant of its panel forces about that point, the body being
 // rigid; each panel with the wind at its centroid); one per node of
 // every member (beam) element, carrying half the drag of each adjacent
-// segment (moment 0). Per station six load components, site frame G:
+// segment (moment 0); one per output point of a dish on a superelement
+// (superelement="..."), on the reference body at the undeformed point,
+// carrying that point's force (moment 0): the elastic part of the load is
+// the caller's to add (the station's generalized force through the
+// superelement's output shapes, as applyOutputPointForce; `superelement`,
+// `output` name the point). Per station six load components, site frame G:
 // fx fy fz (N, at the station) and mx my mz (N m).
 #include <Simbody.h>
 
@@ -32,6 +37,8 @@ public:
         bool moment = false;              // its moment components can be nonzero (dish, bluff)
         double leverArm = 0;              // largest distance of its load points from it (dish panels), m
         int group = 0;                    // its index in loadGroups()
+        int superelement = -1;            // an output point: index in BuiltSystem::superelements, else -1
+        int output = -1;                  // and the output point's index
     };
 
     /// The geometry of `s` (realized to Position) is frozen. InputError for an
@@ -51,8 +58,9 @@ public:
                    const SimTK::Vec3* stationVelocity, double* loads,
                    const SimTK::Vec3* stationAngularVelocity = nullptr) const;
     /// The points the wind is sampled at (site frame): the reference point of
-    /// every link element (every panel centroid of a dish with panels), the
-    /// midpoint of every member segment.
+    /// every link element (every panel centroid of a dish with panels, every
+    /// output point of a dish on a superelement), the midpoint of every
+    /// member segment.
     const std::vector<SimTK::Vec3>& windPoints() const { return windPoints_; }
     /// The loaded bodies, as AeroForce::loadGroups (links, beams, model order).
     const std::vector<std::string>& loadGroups() const { return groupNames_; }
@@ -79,6 +87,13 @@ private:
         std::vector<DishPanel> panels;    // dish with more than one panel, else empty
         std::vector<SimTK::Vec3> d_G;     // panel centroids from the station, site frame
     };
+    struct PointElement {                 // a dish on output points: one station and wind point per panel
+        const model::AeroSpec* spec;
+        int station;                      // the first of its stations
+        SimTK::Rotation R_GA;
+        int windPoint;                    // the first of its wind points
+        std::vector<DishPanel> panels;
+    };
     struct Segment {
         const model::AeroSpec* spec;
         int station0, station1;
@@ -92,6 +107,7 @@ private:
     std::vector<SimTK::Vec3> groupRef_;   // reference point of each group, site frame
     std::vector<SimTK::Vec3> windPoints_;
     std::vector<LinkElement> links_;
+    std::vector<PointElement> points_;
     std::vector<Segment> segments_;
 };
 

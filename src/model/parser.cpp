@@ -757,6 +757,27 @@ private:
             for (const auto& b : spec_.beams) found = found || b.name == a.beam;
             if (!found) xml::fail(doc_, aeroEls[i], "'" + a.beam + "' is not a <bs:beam>; a member load acts on a beam");
         }
+        // A dish on a superelement's output points: the superelement exists
+        // (any position in the file) and deforms relative to the aero link.
+        for (std::size_t i = 0; i < spec_.aero.size(); ++i) {
+            const AeroSpec& a = spec_.aero[i];
+            if (a.superelement.empty()) continue;
+            const SuperelementSpec* se = nullptr;
+            std::string known;
+            for (const SuperelementSpec& s : spec_.superelements) {
+                if (s.name == a.superelement) se = &s;
+                known += (known.empty() ? "" : ", ") + s.name;
+            }
+            if (!se)
+                xml::failAttr(doc_, aeroEls[i], "superelement",
+                              "no superelement named '" + a.superelement + "'" +
+                                  (known.empty() ? " (the model has none)" : " (known: " + known + ")"));
+            if (se->link != a.link)
+                xml::failAttr(doc_, aeroEls[i], "superelement",
+                              "superelement '" + se->name + "' has the reference link '" + se->link +
+                                  "' but the dish element is on link '" + a.link +
+                                  "': its output points must deform relative to the aero frame's link");
+        }
         for (const TiXmlElement* el : encoderEls_) {
             xml::checkAttributes(doc_, el, {"joint", "side"});
             std::string jn = xml::requireString(doc_, el, "joint");
@@ -1105,7 +1126,8 @@ private:
             if (a.dragCoefficient < 0) xml::fail(doc_, el, "cd must be >= 0");
             return a;
         }
-        if (a.kind == AeroKind::Dish) xml::checkAttributes(doc_, el, {"link", "model", "area", "length", "rings", "sectors"});
+        if (a.kind == AeroKind::Dish)
+            xml::checkAttributes(doc_, el, {"link", "model", "area", "length", "rings", "sectors", "superelement", "outputs"});
         else xml::checkAttributes(doc_, el, {"link", "model", "area", "length"});
         xml::checkChildren(doc_, el, {"origin", "coefficients"});
         if (a.kind == AeroKind::Dish) {
@@ -1119,6 +1141,18 @@ private:
                 xml::failAttr(doc_, el, "sectors",
                               "sectors must be at least 3 when the dish has more than one panel (the panels must span the aperture "
                               "so that they carry the moment), got " + std::to_string(a.sectors));
+            a.superelement = xml::optString(el, "superelement", "");
+            if (el->Attribute("superelement")) {
+                if (a.superelement.empty()) xml::failAttr(doc_, el, "superelement", "superelement must name a <bs:superelement>");
+                if (el->Attribute("rings") || el->Attribute("sectors"))
+                    xml::fail(doc_, el,
+                              "rings/sectors and superelement are exclusive: the load points are either panels of the rigid "
+                              "dish (rings x sectors) or the superelement's output points");
+                a.outputs = xml::optString(el, "outputs", "*");
+                if (a.outputs.empty()) xml::failAttr(doc_, el, "outputs", "outputs must be a name pattern (e.g. \"m1_*\")");
+            } else if (el->Attribute("outputs")) {
+                xml::failAttr(doc_, el, "outputs", "outputs selects the load points of a superelement: give superelement=\"...\" too");
+            }
         }
         a.link = xml::requireString(doc_, el, "link");
         if (!linkEls_.count(a.link)) xml::fail(doc_, el, "unknown link '" + a.link + "'");

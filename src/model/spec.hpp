@@ -191,6 +191,11 @@ struct AeroSpec {
     // annuli of the aperture disc, each cut into `sectors` equal sectors.
     // rings = sectors = 1: the whole dish loaded at its reference point.
     int rings = 1, sectors = 1;
+    // Dish: load points at the output points of a superelement instead
+    // (docs/wind-loads.md, "Panels on a superelement"): its name and the
+    // fnmatch pattern of the output names; empty superelement: not used.
+    std::string superelement;
+    std::string outputs;
     int line = 0;
 };
 

@@ -40,11 +40,13 @@ void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const Su
     const SimTK::Transform X_GF = ref.getBodyTransform(s) * se.X_LF;
     ref.applyForceToBodyPoint(s, se.X_LF * se.realisation.outputPositions_F[k], force_G, bodyForces);
     const SimTK::Vec3 f_F = ~X_GF.R() * force_G;
-    const Eigen::Vector3d f(f_F[0], f_F[1], f_F[2]);
-    const Eigen::VectorXd Qz = se.realisation.outputShapes.middleRows(6 * k, 3).transpose() * f;
+    // Q_j = T_k(:, j) . f_F, mode by mode (no temporary: wind loads call this per output point and step).
+    const Eigen::MatrixXd& T = se.realisation.outputShapes;
     for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
+        const int c = static_cast<int>(j);
+        const double Qz = T(6 * k, c) * f_F[0] + T(6 * k + 1, c) * f_F[1] + T(6 * k + 2, c) * f_F[2];
         const SimTK::MobilizedBody& mb = matter.getMobilizedBody(se.modeBodies[j]);
-        mb.applyOneMobilityForce(s, 0, se.realisation.modes[j].scale * Qz(static_cast<int>(j)), mobilityForces);
+        mb.applyOneMobilityForce(s, 0, se.realisation.modes[j].scale * Qz, mobilityForces);
     }
 }
 

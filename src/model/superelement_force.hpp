@@ -44,7 +44,8 @@ SimTK::Vec3 findOutputPointLocation(const SimTK::SimbodyMatterSubsystem& matter,
 
 /// Apply a force (in G, N) at output point k: the rigid part on the reference
 /// body at the point, the elastic part as generalized forces on the modal
-/// coordinates (virtual work of the Craig-Bampton displacement).
+/// coordinates (virtual work of the Craig-Bampton displacement). Allocates
+/// nothing.
 void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
                            const SimTK::State& s, int k, const SimTK::Vec3& force_G,
                            SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces);

@@ -15,72 +15,25 @@
 #include "src/model/parser.hpp"
 #include "src/pointing/optics.hpp"
 #include "src/pointing/paraboloid_fit.hpp"
+#include "support/dish_model.hpp"
 
 namespace boresight::pointing {
 namespace {
 
 using SimTK::Vec3;
 
-// A Cassegrain on one heavy elevation structure: f1 = 4 m, D = 8 m, M2 at
-// 3 m, focus 1 m behind M1. The dish is a superelement on the same link:
-// 8 radial ribs with nodes on the paraboloid at r = 1..4 m, hoops joining the
-// ribs at each ring, clamped at a hub below the vertex.
-constexpr double kF1 = 4.0, kDiameter = 8.0, kTaper = 0.36;
-constexpr int kRibs = 8, kRings = 4;
+// The dish of tests/support/dish_model.hpp on one heavy elevation structure,
+// with an extra output "hub" at the clamp (off the surface).
+constexpr double kF1 = testing::kDishFocalLength, kDiameter = testing::kDishDiameter, kTaper = 0.36;
+constexpr int kRibs = testing::kDishRibs, kRings = testing::kDishRings;
 
 std::string dishModel(double stiffness, bool surface, const std::string& surfaceXml = "") {
-    std::ostringstream ss;
-    ss.precision(17);
-    ss << R"(<robot name="dish" xmlns:bs="https://boresight.dev/urdf">
-  <link name="site"/>
-  <link name="az_structure"><inertial><mass value="1e5"/><inertia ixx="1e6" iyy="1e6" izz="1e6" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="el_structure"><inertial><mass value="1e5"/><inertia ixx="1e6" iyy="1e6" izz="1e6" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <joint name="az" type="continuous"><parent link="site"/><child link="az_structure"/><axis xyz="0 0 1"/></joint>
-  <joint name="el" type="continuous"><parent link="az_structure"/><child link="el_structure"/><origin xyz="0 0 5"/><axis xyz="0 -1 0"/></joint>
-  <bs:drive joint="az" axis="az" motor_inertia="1e3" stiffness="1e10"/>
-  <bs:drive joint="el" axis="el" motor_inertia="1e3" stiffness="1e10"/>
-  <bs:superelement name="bus" link="el_structure">
-    <origin rpy="0 1.5707963267948966 0"/>
-    <interface node="hub"/>
-    <modes count="12"/>
-    <node name="hub" xyz="0 0 -0.5"/>
-)";
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k) {
-            const double r = 0.5 * kDiameter * k / kRings, phi = 2 * SimTK::Pi * a / kRibs;
-            ss << "    <node name=\"n" << a << "_" << k << "\" xyz=\"" << r * std::cos(phi) << " " << r * std::sin(phi)
-               << " " << r * r / (4 * kF1) << "\"/>\n";
-        }
-    // `stiffness` scales the section (EA, EI, GJ) at constant mass.
-    std::ostringstream sec;
-    sec.precision(17);
-    sec << "<section area=\"" << 1e-2 * stiffness << "\" iy=\"" << 4e-5 * stiffness << "\" iz=\"" << 4e-5 * stiffness
-        << "\" j=\"" << 8e-5 * stiffness << "\"/><material young=\"2.1e11\" shear=\"8.1e10\" density=\""
-        << 7850 / stiffness << "\"/>";
-    const std::string section = sec.str();
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k) {
-            const std::string from = k == 1 ? std::string("hub") : "n" + std::to_string(a) + "_" + std::to_string(k - 1);
-            ss << "    <beam name=\"rib" << a << "_" << k << "\" from=\"" << from << "\" to=\"n" << a << "_" << k
-               << "\">" << section << "</beam>\n";
-            ss << "    <beam name=\"hoop" << a << "_" << k << "\" from=\"n" << a << "_" << k << "\" to=\"n"
-               << (a + 1) % kRibs << "_" << k << "\">" << section << "</beam>\n";
-        }
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k)
-            ss << "    <output name=\"m1_" << a << "_" << k << "\" node=\"n" << a << "_" << k << "\"/>\n";
-    ss << "    <output name=\"hub\" node=\"hub\"/>\n";
-    ss << R"(  </bs:superelement>
-  <bs:optics spacing="3">
-    <m1 link="el_structure" focal_length="4" diameter="8"><origin rpy="0 1.5707963267948966 0"/>)";
-    if (surface)
-        ss << (surfaceXml.empty() ? std::string("<surface superelement=\"bus\" outputs=\"m1_*\"/>") : surfaceXml);
-    ss << R"(</m1>
-    <m2 link="el_structure" diameter="1"><origin xyz="3 0 0" rpy="0 -1.5707963267948966 0"/></m2>
-    <receiver link="el_structure"><origin xyz="-1 0 0"/></receiver>
-  </bs:optics>
-</robot>)";
-    return ss.str();
+    testing::DishModelOptions o;
+    o.stiffness = stiffness;
+    o.surface = surface;
+    o.surfaceXml = surfaceXml;
+    o.hubOutput = true;
+    return testing::dishModel(o);
 }
 
 struct Dish {

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/dish_model.hpp"
 #include "support/test_util.hpp"
 
 namespace boresight {
@@ -21,57 +22,17 @@ namespace {
 constexpr double kPeTol = 0.005;        // dynamic PE and control, relative (measured: <= 0.07 %)
 constexpr double kResidualTol = 0.02;   // dynamic residual, relative (measured: <= 0.4 %)
 
-/// The dish of tests/pointing/test_deformed_m1.cpp (f1 = 4 m, D = 8 m, 8 ribs,
+/// The dish of tests/support/dish_model.hpp (f1 = 4 m, D = 8 m, 8 ribs,
 /// 4 rings, 7.5 t) on an elevation structure of 5 t, with drives and optics.
 std::string dishModel() {
-    const double kF1 = 4.0, kDiameter = 8.0;
-    const int kRibs = 8, kRings = 4;
-    std::ostringstream ss;
-    ss.precision(17);
-    ss << R"(<robot name="dish" xmlns:bs="https://boresight.dev/urdf">
-  <link name="site"/>
-  <link name="az_structure"><inertial><mass value="1e5"/><inertia ixx="1e6" iyy="1e6" izz="1e6" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="el_structure"><inertial><mass value="5e3"/><inertia ixx="5e4" iyy="5e4" izz="5e4" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <joint name="az" type="continuous"><parent link="site"/><child link="az_structure"/><axis xyz="0 0 1"/></joint>
-  <joint name="el" type="continuous"><parent link="az_structure"/><child link="el_structure"/><origin xyz="0 0 5"/><axis xyz="0 -1 0"/></joint>
-  <bs:drive joint="az" axis="az" motor_inertia="1e5" stiffness="1e11" torque_limit="1e8"/>
-  <bs:drive joint="el" axis="el" motor_inertia="1e5" stiffness="1e11" torque_limit="1e8"/>
-  <bs:superelement name="bus" link="el_structure">
-    <origin rpy="0 1.5707963267948966 0"/>
-    <interface node="hub"/>
-    <modes count="12"/>
-    <damping ratio="0.01"/>
-    <node name="hub" xyz="0 0 -0.5"/>
-)";
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k) {
-            const double r = 0.5 * kDiameter * k / kRings, phi = 2 * M_PI * a / kRibs;
-            ss << "    <node name=\"n" << a << "_" << k << "\" xyz=\"" << r * std::cos(phi) << " " << r * std::sin(phi)
-               << " " << r * r / (4 * kF1) << "\"/>\n";
-        }
-    const std::string section =
-        "<section area=\"0.01\" iy=\"4e-5\" iz=\"4e-5\" j=\"8e-5\"/><material young=\"2.1e11\" shear=\"8.1e10\" "
-        "density=\"7850\"/>";
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k) {
-            const std::string from = k == 1 ? std::string("hub") : "n" + std::to_string(a) + "_" + std::to_string(k - 1);
-            ss << "    <beam name=\"rib" << a << "_" << k << "\" from=\"" << from << "\" to=\"n" << a << "_" << k << "\">"
-               << section << "</beam>\n";
-            ss << "    <beam name=\"hoop" << a << "_" << k << "\" from=\"n" << a << "_" << k << "\" to=\"n"
-               << (a + 1) % kRibs << "_" << k << "\">" << section << "</beam>\n";
-        }
-    for (int a = 0; a < kRibs; ++a)
-        for (int k = 1; k <= kRings; ++k)
-            ss << "    <output name=\"m1_" << a << "_" << k << "\" node=\"n" << a << "_" << k << "\"/>\n";
-    ss << R"(  </bs:superelement>
-  <bs:optics spacing="3">
-    <m1 link="el_structure" focal_length="4" diameter="8"><origin rpy="0 1.5707963267948966 0"/><surface superelement="bus" outputs="m1_*"/></m1>
-    <m2 link="el_structure" diameter="1"><origin xyz="3 0 0" rpy="0 -1.5707963267948966 0"/></m2>
-    <receiver link="el_structure"><origin xyz="-1 0 0"/></receiver>
-  </bs:optics>
-</robot>
-)";
-    return ss.str();
+    testing::DishModelOptions o;
+    o.elevationMass = 5e3;
+    o.elevationInertia = 5e4;
+    o.motorInertia = 1e5;
+    o.driveStiffness = 1e11;
+    o.torqueLimit = 1e8;
+    o.dampingRatio = 0.01;
+    return testing::dishModel(o);
 }
 
 const char* const kControl = R"(sample_rate_hz: 200
