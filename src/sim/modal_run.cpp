@@ -68,6 +68,32 @@ Eigen::MatrixXd aeroDamping(const wind::FrozenAeroLoads& aero, const wind::WindF
     return D;
 }
 
+/// The elastic part of the output-point stations' inputs (a dish on a
+/// superelement's output points): a force f (site frame) at output point k
+/// also does the virtual work of the Craig-Bampton displacement, the
+/// generalized force scale_j T_k(:, j) . (R_FG f) on mode body j
+/// (model::applyOutputPointForce), added to the station's force columns of B.
+/// The same columns then give the point's velocity B^T u with its elastic
+/// part, for the aerodynamic damping.
+void addElasticLoadColumns(const model::BuiltSystem& sys, const SimTK::State& s,
+                           const std::vector<wind::FrozenAeroLoads::Station>& stations, int firstInput,
+                           Eigen::MatrixXd& B) {
+    for (std::size_t i = 0; i < stations.size(); ++i) {
+        const wind::FrozenAeroLoads::Station& st = stations[i];
+        if (st.superelement < 0) continue;
+        const model::SuperelementInfo& se = sys.superelements[static_cast<std::size_t>(st.superelement)];
+        const SimTK::Rotation R_GF = sys.matter.getMobilizedBody(se.reference).getBodyRotation(s) * se.X_LF.R();
+        const Eigen::MatrixXd& T = se.realisation.outputShapes;
+        const int col = firstInput + 6 * static_cast<int>(i);
+        for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
+            const int c = static_cast<int>(j), k = st.output;
+            const SimTK::Vec3 t_G = R_GF * SimTK::Vec3(T(6 * k, c), T(6 * k + 1, c), T(6 * k + 2, c));
+            const int u = sys.matter.getMobilizedBody(se.modeBodies[j]).getFirstUIndex(s);
+            for (int d = 0; d < 3; ++d) B(u, col + d) += se.realisation.modes[j].scale * t_G[d];
+        }
+    }
+}
+
 struct ModalModel {
     linear::Equilibrium eq;                  // the run's start (its forces at t = 0)
     linear::Equilibrium lin;                 // the structure alone there (structureAlone)
@@ -117,6 +143,7 @@ ModalModel buildModalModel(const PreparedCase& p, RunSetup& setup, RunResult& re
                                         std::count(plant.inputs.begin(), plant.inputs.end(), "el.torque"));
     const int firstLoad = drives;   // station inputs follow the drive torques
     if (windStations > 0) {
+        addElasticLoadColumns(sys, lin.state, mm.aero->stations(), firstLoad, plant.B);
         mm.windInput = 0;
         mm.aeroLoads0.resize(mm.aero->numLoads());
         mm.aero->calcLoads(*p.wind->field, 0.0, p.wind->aero, nullptr, mm.aeroLoads0.data());
