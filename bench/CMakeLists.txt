@@ -7,3 +7,6 @@ foreach(src ${_bench_sources})
   target_compile_definitions(${name} PRIVATE BORESIGHT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# The wind-on-dish benchmark builds the tests' shared dish model.
+target_sources(bench_dish_wind PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/dish_model.cpp)
+target_include_directories(bench_dish_wind PRIVATE ${CMAKE_SOURCE_DIR}/tests)

@@ -297,9 +297,9 @@ void AeroForce::addElements() {
     }
 }
 
-template <class Point, class Torque, class Output>
-void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque,
-                           Output&& output) const {
+template <class Point, class Torque, class Output, class EndOutputs>
+void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque, Output&& output,
+                           EndOutputs&& endOutputs) const {
     const WindField& wind = *in.wind;
     const AeroSettings& settings = in.settings;
     const double t = s.getTime();
@@ -356,6 +356,7 @@ void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& p
                 if (settings.relativeVelocity) v -= mb.findStationVelocityInGround(s, p_B) + R_GF * ud_F;
                 output(e.group, se, k, p_G, calcDishPanelForce(a, e.panels[i], X_GA.R(), v, rho));
             }
+            endOutputs(se);
             continue;
         }
         if (!e.panels.empty()) {
@@ -382,14 +383,23 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
                           SimTK::Vector& mobilityForces) const {
     const AeroInput* in = source_(s);
     if (!in || !in->wind) return;
+    double Qz[kMaxOutputPanelModes] = {};   // generalized forces on one superelement's modal coordinates
     visitLoads(
         s, *in,
         [&](int, const SimTK::MobilizedBody& mb, const Vec3& p_B, const Vec3&, const Vec3& f) {
             mb.applyForceToBodyPoint(s, p_B, f, F);
         },
         [&](int, const SimTK::MobilizedBody& mb, const Vec3& m) { mb.applyBodyTorque(s, m, F); },
+        // As model::applyOutputPointForce, with the generalized forces of all
+        // the element's points summed before they are applied (once per mode).
         [&](int, const model::SuperelementInfo& se, int k, const Vec3&, const Vec3& f) {
-            model::applyOutputPointForce(sys_.matter, se, s, k, f, F, mobilityForces);
+            sys_.matter.getMobilizedBody(se.reference)
+                .applyForceToBodyPoint(s, se.X_LF * se.realisation.outputPositions_F[static_cast<std::size_t>(k)], f, F);
+            model::addOutputPointModalForces(sys_.matter, se, s, k, f, Qz);
+        },
+        [&](const model::SuperelementInfo& se) {
+            model::applyModalForces(sys_.matter, se, s, Qz, mobilityForces);
+            std::fill(Qz, Qz + se.modeBodies.size(), 0.0);
         });
 }
 
@@ -411,7 +421,8 @@ void AeroForce::calcGroupLoads(const SimTK::State& s, Vec3* force, Vec3* moment)
             const Vec3 p_GR = sys_.matter.getMobilizedBody(gr.body).findStationLocationInGround(s, gr.p_BR);
             force[g] += f;
             moment[g] += SimTK::cross(p_G - p_GR, f);
-        });
+        },
+        [&](const model::SuperelementInfo&) {});
 }
 
 Vec3 AeroForce::totalForce(const SimTK::State& s) const {

@@ -12,7 +12,7 @@
 //            panel takes its share with its own wind (DishPanel); on a
 //            superelement's output points (superelement="...") each point
 //            is a panel that moves with the deformed structure and loads
-//            its modes (applyOutputPointForce)
+//            its modes (the split of applyOutputPointForce)
 //   bluff  : beta = direction the wind comes from in the aero frame's x-y
 //            plane; F_A = q A (cx, cy, cz)(beta), M_A = q A L (cmx, cmy, cmz)(beta)
 //   member : per beam element of length l, cross-flow drag of the velocity
@@ -172,10 +172,11 @@ private:
     /// Calls point(body, station p_B, p_G, force) for every point force,
     /// torque(body, torque) for every torque and output(superelement, output
     /// point k, p_G, force) for every force at a superelement's output point
-    /// (p_G deformed), with the element's group.
-    template <class Point, class Torque, class Output>
-    void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque,
-                    Output&& output) const;
+    /// (p_G deformed), with the element's group; endOutputs(superelement)
+    /// after the last point of each element on output points.
+    template <class Point, class Torque, class Output, class EndOutputs>
+    void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque, Output&& output,
+                    EndOutputs&& endOutputs) const;
     const model::BuiltSystem& sys_;
     std::shared_ptr<const WindField> fixedWind_;  // the one-wind constructor's
     AeroInput fixed_;

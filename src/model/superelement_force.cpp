@@ -33,21 +33,45 @@ SimTK::Vec3 findOutputPointLocation(const SimTK::SimbodyMatterSubsystem& matter,
     return X_GF * p_F;
 }
 
+namespace {
+
+/// Q_j = T_k(:, j) . f_F: the virtual work of output point k's Craig-Bampton
+/// displacement per zeta_j under the force f_F (F axes).
+double outputPointModalForce(const SuperelementInfo& se, int k, int j, const SimTK::Vec3& f_F) {
+    const Eigen::MatrixXd& T = se.realisation.outputShapes;
+    return T(6 * k, j) * f_F[0] + T(6 * k + 1, j) * f_F[1] + T(6 * k + 2, j) * f_F[2];
+}
+
+SimTK::Rotation findRotationGF(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
+                               const SimTK::State& s) {
+    return matter.getMobilizedBody(se.reference).getBodyRotation(s) * se.X_LF.R();
+}
+
+}  // namespace
+
 void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
                            const SimTK::State& s, int k, const SimTK::Vec3& force_G,
                            SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces) {
-    const SimTK::MobilizedBody& ref = matter.getMobilizedBody(se.reference);
-    const SimTK::Transform X_GF = ref.getBodyTransform(s) * se.X_LF;
-    ref.applyForceToBodyPoint(s, se.X_LF * se.realisation.outputPositions_F[k], force_G, bodyForces);
-    const SimTK::Vec3 f_F = ~X_GF.R() * force_G;
-    // Q_j = T_k(:, j) . f_F, mode by mode (no temporary: wind loads call this per output point and step).
-    const Eigen::MatrixXd& T = se.realisation.outputShapes;
-    for (std::size_t j = 0; j < se.modeBodies.size(); ++j) {
-        const int c = static_cast<int>(j);
-        const double Qz = T(6 * k, c) * f_F[0] + T(6 * k + 1, c) * f_F[1] + T(6 * k + 2, c) * f_F[2];
-        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(se.modeBodies[j]);
-        mb.applyOneMobilityForce(s, 0, se.realisation.modes[j].scale * Qz, mobilityForces);
-    }
+    matter.getMobilizedBody(se.reference)
+        .applyForceToBodyPoint(s, se.X_LF * se.realisation.outputPositions_F[k], force_G, bodyForces);
+    const SimTK::Vec3 f_F = ~findRotationGF(matter, se, s) * force_G;
+    for (std::size_t j = 0; j < se.modeBodies.size(); ++j)
+        matter.getMobilizedBody(se.modeBodies[j])
+            .applyOneMobilityForce(s, 0, se.realisation.modes[j].scale * outputPointModalForce(se, k, static_cast<int>(j), f_F),
+                                   mobilityForces);
+}
+
+void addOutputPointModalForces(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
+                               const SimTK::State& s, int k, const SimTK::Vec3& force_G, double* Qz) {
+    const SimTK::Vec3 f_F = ~findRotationGF(matter, se, s) * force_G;
+    for (std::size_t j = 0; j < se.modeBodies.size(); ++j) Qz[j] += outputPointModalForce(se, k, static_cast<int>(j), f_F);
+}
+
+void applyModalForces(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se, const SimTK::State& s,
+                      const double* Qz, SimTK::Vector& mobilityForces) {
+    for (std::size_t j = 0; j < se.modeBodies.size(); ++j)
+        matter.getMobilizedBody(se.modeBodies[j])
+            .applyOneMobilityForce(s, 0, se.realisation.modes[j].scale * Qz[j], mobilityForces);
 }
 
 void SuperelementForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,

@@ -50,6 +50,18 @@ void applyOutputPointForce(const SimTK::SimbodyMatterSubsystem& matter, const Su
                            const SimTK::State& s, int k, const SimTK::Vec3& force_G,
                            SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces);
 
+/// The elastic part of applyOutputPointForce for many points of one
+/// superelement (the wind on a dish's output points; the rigid part of each
+/// is the force on the reference body at the undeformed point): the
+/// generalized forces of force_G (G, N) at output point k added to Qz (nm
+/// values, on zeta), at the reference body's orientation in s ...
+void addOutputPointModalForces(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se,
+                               const SimTK::State& s, int k, const SimTK::Vec3& force_G, double* Qz);
+/// ... and Qz applied to the mode bodies' mobilities (once per mode).
+/// Neither allocates.
+void applyModalForces(const SimTK::SimbodyMatterSubsystem& matter, const SuperelementInfo& se, const SimTK::State& s,
+                      const double* Qz, SimTK::Vector& mobilityForces);
+
 /// Stiffness and damping of every superelement on its modal coordinates.
 class SuperelementForces : public SimTK::Force::Custom::Implementation {
 public:
