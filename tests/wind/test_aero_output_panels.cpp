@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -269,6 +270,7 @@ void expectRefused(const std::string& xml, const std::string& fragment) {
         ADD_FAILURE() << "no error, expected: " << fragment;
     } catch (const InputError& e) {
         const std::string what = e.what();
+        std::cout << "[ refused ] " << what << "\n";
         EXPECT_NE(what.find(fragment), std::string::npos) << what;
         EXPECT_NE(what.find("dish.urdf"), std::string::npos) << what;
         EXPECT_NE(what.find("line "), std::string::npos) << what;
