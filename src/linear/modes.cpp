@@ -30,15 +30,15 @@ std::string axisWords(const SimTK::Vec3& dir) {
     return ss.str();
 }
 
-/// The elastic motion of the superelements on `part` (velocities set to a
-/// mode shape): "bus elastic: largest at output m1_3_6, along x (site)", or
-/// empty if `part` carries none.
+/// The elastic motion of the superelement named `part` (its mode bodies'
+/// part; velocities set to a mode shape): "bus elastic: largest at m1_3_6,
+/// along x (site)", or empty if there is none or it has no output points.
 std::string describeElasticMotion(const BuiltSystem& sys, const SimTK::State& sv, const std::string& part) {
     double best = 0;
     std::string where;
     SimTK::Vec3 dir(0);
     for (const model::SuperelementInfo& se : sys.superelements) {
-        if (se.link != part) continue;
+        if (se.name != part) continue;
         const SimTK::MobilizedBody& ref = sys.matter.getMobilizedBody(se.reference);
         const SimTK::Rotation R_GF = ref.getBodyTransform(sv).R() * se.X_LF.R();
         const Eigen::VectorXd rates = model::superelementRates(sys.matter, se, sv);
@@ -88,11 +88,12 @@ std::string describeMotion(const BuiltSystem& sys, const SimTK::State& sv, const
         T += mp.getMass() * v * v.transpose();
         R += ww * ww.transpose() * std::max(1e-30, (~w * Iw) / std::max(1e-300, ~w * w));
     }
-    // Elastic kinetic energy of the part's superelements: 1/2 |zeta'|^2 (unit
-    // modal masses); the chain bodies' energy (eModes) holds their rigid motion too.
+    // Elastic kinetic energy of the superelement of this part (its mode
+    // bodies' part is its name): 1/2 |zeta'|^2 (unit modal masses); the chain
+    // bodies' energy (eModes) holds their rigid motion too.
     double eElastic = 0;
     for (const model::SuperelementInfo& se : sys.superelements)
-        if (se.link == part) eElastic += 0.5 * model::superelementRates(sys.matter, se, sv).squaredNorm();
+        if (se.name == part) eElastic += 0.5 * model::superelementRates(sys.matter, se, sv).squaredNorm();
     if (eElastic > 0.5 * (et + er + eModes)) {
         const std::string elastic = describeElasticMotion(sys, sv, part);
         if (!elastic.empty()) return elastic;

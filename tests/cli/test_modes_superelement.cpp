@@ -14,7 +14,7 @@ namespace {
 
 /// A 10 m steel cantilever (10 elements, 6 modes) on a hub spinning about z
 /// with `factor` times the beam's mass (785 kg) and inertia about the root.
-std::string hubModel(double factor) {
+std::string hubModel(double factor, bool tipOutput = false) {
     const double m = 785.0, izz = m * 100.0 / 3;
     std::ostringstream ss;
     ss << "<robot name=\"hub\" xmlns:bs=\"https://boresight.dev/urdf\">\n<link name=\"world\"/>\n"
@@ -28,6 +28,7 @@ std::string hubModel(double factor) {
         ss << "  <beam name=\"e" << k + 1 << "\" from=\"n" << k << "\" to=\"n" << k + 1 << "\">"
            << "<section area=\"0.01\" iy=\"1e-4\" iz=\"2e-4\" j=\"1.5e-4\"/>"
            << "<material young=\"2.1e11\" shear=\"8.1e10\" density=\"7850\"/></beam>\n";
+    if (tipOutput) ss << "  <output name=\"tip\" node=\"n10\"/>\n";
     ss << "</bs:superelement>\n</robot>\n";
     return ss.str();
 }
@@ -56,6 +57,20 @@ TEST(ModesCommand, SaysWhetherEachSuperelementIsRealisedExactly) {
             << r.err;
         EXPECT_EQ(se["coupled_modes"], 5);
     }
+}
+
+// A mode whose energy is mostly elastic is described by its superelement's
+// output points, not by the chain bodies that carry its coordinates (their
+// motion is not the structure's): on a hub of 50x the beam's mass the
+// cantilever's bending modes are "arm elastic: largest at tip" (the part of a
+// superelement's mode bodies is its name).
+TEST(ModesCommand, DescribesElasticModesByTheirOutputPoints) {
+    testing::TempDir dir;
+    const auto file = dir.write("hub.urdf", hubModel(50.0, true));
+    const testing::CliResult r = testing::runCli({"modes", file.string(), "--no-gravity"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("arm elastic: largest at tip, along y (site)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("arm elastic: largest at tip, along z (site)"), std::string::npos) << r.out;
 }
 
 }  // namespace
