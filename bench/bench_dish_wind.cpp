@@ -30,13 +30,7 @@ using namespace boresight;
 namespace {
 
 std::string modelText(const std::string& layout) {
-    testing::DishModelOptions o;
-    o.elevationMass = 5e3;
-    o.elevationInertia = 5e4;
-    o.motorInertia = 1e5;
-    o.driveStiffness = 1e11;
-    o.torqueLimit = 1e8;
-    o.dampingRatio = 0.01;
+    testing::DishModelOptions o = testing::servoDishOptions();
     std::ostringstream ss;
     ss.precision(17);
     ss << "  <bs:aero link=\"el_structure\" model=\"dish\" area=\"" << M_PI * 16 << "\" length=\"8\" " << layout
@@ -45,18 +39,6 @@ std::string modelText(const std::string& layout) {
     o.extraXml = ss.str();
     return testing::dishModel(o);
 }
-
-const char* const kControl = R"(sample_rate_hz: 200
-axes:
-  az:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 1.0e7, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-  el:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 5.0e6, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-)";
 
 void write(const std::filesystem::path& p, const std::string& text) {
     std::ofstream out(p);
@@ -100,7 +82,7 @@ int main(int argc, char** argv) {
     std::cout << "machine: " << bench::cpuModel() << ", load average " << bench::loadAverage() << "\n";
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "boresight-bench-dish-wind";
     std::filesystem::create_directories(dir);
-    write(dir / "control.yaml", kControl);
+    write(dir / "control.yaml", testing::kDishControl);
     const struct {
         const char* name;
         const char* layout;

@@ -25,27 +25,9 @@ constexpr double kResidualTol = 0.02;   // dynamic residual, relative (measured:
 /// The dish of tests/support/dish_model.hpp (f1 = 4 m, D = 8 m, 8 ribs,
 /// 4 rings, 7.5 t) on an elevation structure of 5 t, with drives and optics.
 std::string dishModel() {
-    testing::DishModelOptions o;
-    o.elevationMass = 5e3;
-    o.elevationInertia = 5e4;
-    o.motorInertia = 1e5;
-    o.driveStiffness = 1e11;
-    o.torqueLimit = 1e8;
-    o.dampingRatio = 0.01;
+    testing::DishModelOptions o = testing::servoDishOptions();
     return testing::dishModel(o);
 }
-
-const char* const kControl = R"(sample_rate_hz: 200
-axes:
-  az:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 1.0e7, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-  el:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 5.0e6, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-)";
 
 const char* const kCase = R"(name: dish-steps
 model: dish.urdf
@@ -63,7 +45,7 @@ excitation:
 TEST(SuperelementRuns, NonlinearChainAgreesWithTheModalSolver) {
     testing::TempDir dir;
     dir.write("dish.urdf", dishModel());
-    dir.write("control.yaml", kControl);
+    dir.write("control.yaml", testing::kDishControl);
     const auto casePath = dir.write("case.yaml", kCase);
     const testing::CliResult r = testing::runCli({"verify", casePath.string(), "--out", (dir / "v").string()});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;

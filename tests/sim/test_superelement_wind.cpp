@@ -31,13 +31,7 @@ const char* const kTable = R"(<coefficients angle_deg="0 30 60 90 120 150 180" c
 /// The dish of test_superelement_runs.cpp (5 t elevation structure, 1 %
 /// modal damping) with a dish element of `layout` on the elevation link.
 std::string model(const std::string& layout, double stiffness = 1) {
-    testing::DishModelOptions o;
-    o.elevationMass = 5e3;
-    o.elevationInertia = 5e4;
-    o.motorInertia = 1e5;
-    o.driveStiffness = 1e11;
-    o.torqueLimit = 1e8;
-    o.dampingRatio = 0.01;
+    testing::DishModelOptions o = testing::servoDishOptions();
     o.stiffness = stiffness;
     std::ostringstream ss;
     ss.precision(17);
@@ -46,18 +40,6 @@ std::string model(const std::string& layout, double stiffness = 1) {
     o.extraXml = ss.str();
     return testing::dishModel(o);
 }
-
-const char* const kControl = R"(sample_rate_hz: 200
-axes:
-  az:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 1.0e7, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-  el:
-    position: {kp: 1.5, ki: 0.3}
-    velocity: {kp: 5.0e6, ki: 1.0}
-    drive: {lag_s: 0.003, delay_s: 0.001}
-)";
 
 /// A tracking case at EL 45 under 12 m/s of synthetic wind from 40 deg off
 /// the boresight; `wind` adds keys to the wind section.
@@ -73,7 +55,7 @@ std::string caseText(const std::string& solver, const std::string& wind = "", do
 sim::CaseRun run(testing::TempDir& dir, const std::string& modelXml, const std::string& caseYaml,
                  const std::string& name) {
     dir.write("dish.urdf", modelXml);
-    dir.write("control.yaml", kControl);
+    dir.write("control.yaml", testing::kDishControl);
     const auto path = dir.write(name + ".yaml", caseYaml);
     sim::CaseRun r = sim::runCase(sim::loadCase(path.string()));
     EXPECT_TRUE(r.result.ok()) << name << ": " << r.result.error;
@@ -173,7 +155,7 @@ TEST(SuperelementWind, AStiffDishGivesTheLoadsAndPointingOfRigidDishPanels) {
 TEST(SuperelementWind, ABadElementStopsTheRunWithExitTwoNamingTheFileAndLine) {
     testing::TempDir dir;
     dir.write("dish.urdf", model("superelement=\"bus\" outputs=\"panel_*\""));
-    dir.write("control.yaml", kControl);
+    dir.write("control.yaml", testing::kDishControl);
     const auto path = dir.write("case.yaml", caseText("nonlinear", "", 1));
     const testing::CliResult r = testing::runCli({"run", path.string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.exitCode, 2) << r.out << r.err;

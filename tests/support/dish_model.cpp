@@ -68,4 +68,27 @@ std::string dishModel(const DishModelOptions& o) {
     return ss.str();
 }
 
+DishModelOptions servoDishOptions() {
+    DishModelOptions o;
+    o.elevationMass = 5e3;
+    o.elevationInertia = 5e4;
+    o.motorInertia = 1e5;
+    o.driveStiffness = 1e11;
+    o.torqueLimit = 1e8;
+    o.dampingRatio = 0.01;
+    return o;
+}
+
+const char* const kDishControl = R"(sample_rate_hz: 200
+axes:
+  az:
+    position: {kp: 1.5, ki: 0.3}
+    velocity: {kp: 1.0e7, ki: 1.0}
+    drive: {lag_s: 0.003, delay_s: 0.001}
+  el:
+    position: {kp: 1.5, ki: 0.3}
+    velocity: {kp: 5.0e6, ki: 1.0}
+    drive: {lag_s: 0.003, delay_s: 0.001}
+)";
+
 }  // namespace boresight::testing

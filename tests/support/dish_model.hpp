@@ -31,4 +31,12 @@ struct DishModelOptions {
 /// The URDF text of the dish model.
 std::string dishModel(const DishModelOptions& o = {});
 
+/// The dish under servo loops, as the time-domain tests and the benchmark run
+/// it: a 5 t elevation structure (5e4 kg m^2), drives of 1e5 kg m^2 motor
+/// inertia on 1e11 N m/rad with a 1e8 N m limit, 1 % modal damping.
+DishModelOptions servoDishOptions();
+
+/// The controller file (YAML) for servoDishOptions(): 200 Hz cascaded loops.
+extern const char* const kDishControl;
+
 }  // namespace boresight::testing
