@@ -17,6 +17,7 @@ import argparse
 import json
 import math
 import os
+import re
 
 # --------------------------------------------------------------------------
 # Parameters. Frames: site G (x = azimuth zero, z up); azimuth structure A
@@ -60,6 +61,13 @@ DEFAULTS = {
     # its outputs and the best-fit paraboloid in the line of sight) or "lumped"
     # (one rigid body; models/atlast50-lumped).
     "bus_model": "flexible",
+    # How the wind loads the dish (docs/wind-loads.md, "Panels on a superelement"
+    # and "Distributed dish load on atlast50"): "point" (one dish element at the
+    # M1 vertex, its moment from the coefficient cm) or "surface" (the same
+    # element on the BUS superelement's M1 surface points matching
+    # dish_load_outputs, each with its own wind; flexible BUS only).
+    "dish_load": "point",
+    "dish_load_outputs": "m1_*",
     "m_bus_hub": 6.0e4,           # central hub (cone, interface ring, mount): the superelement's reference link
     "bus_ribs": 24,               # radial ribs (15 deg apart: the quadrupod feet at 45 + 90 k sit on ribs)
     "bus_ring_radii": [3.0, 6.5, 10.0, 13.5, 17.0, 21.0, 25.0],   # hoops; 17.0 = the quadrupod feet's ring
@@ -355,6 +363,13 @@ def build(p, outdir):
     flexible = p["bus_model"] == "flexible"
     if p["bus_model"] not in ("flexible", "lumped"):
         raise SystemExit("bus_model must be flexible or lumped, got %r" % p["bus_model"])
+    if p["dish_load"] not in ("point", "surface"):
+        raise SystemExit("dish_load must be point or surface, got %r" % p["dish_load"])
+    if p["dish_load"] == "surface" and not flexible:
+        raise SystemExit("dish_load surface needs bus_model flexible (the M1 surface points are the BUS superelement's outputs)")
+    if p["dish_load"] == "surface" and not re.fullmatch(r"[A-Za-z0-9_*?\[\]]+", p["dish_load_outputs"]):
+        raise SystemExit("dish_load_outputs must be a shell pattern of output names (letters, digits, _ * ? [ ]), got %r"
+                         % p["dish_load_outputs"])
     if flexible:
         # The hub: a steel cone of about 3 m radius around the beam hole, the
         # interface ring and the mount; the ribs and hoops are the superelement.
@@ -589,7 +604,9 @@ def build(p, outdir):
     dish_cx = "-1.45 -1.30 -0.85 0.10 0.75 1.10 1.20"
     dish_cn = "0 0.25 0.45 0.35 0.30 0.20 0"
     dish_cm = "0 0.06 0.12 0.05 -0.06 -0.05 0"
-    w('  <bs:aero link="bus" model="dish" area="%.6g" length="%.6g"><origin xyz="0 0 0"/>' % (math.pi * R1 * R1, 2 * R1))
+    dish_points = ' superelement="bus" outputs="%s"' % p["dish_load_outputs"] if p["dish_load"] == "surface" else ""
+    w('  <bs:aero link="bus" model="dish" area="%.6g" length="%.6g"%s><origin xyz="0 0 0"/>'
+      % (math.pi * R1 * R1, 2 * R1, dish_points))
     w('    <coefficients angle_deg="%s" cx="%s" cn="%s" cm="%s"/></bs:aero>' % (dish_angles, dish_cx, dish_cn, dish_cm))
     w('  <bs:aero link="m2_unit" model="dish" area="%.6g" length="%.6g"><origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>'
       % (math.pi * (p["m2_diameter"] / 2) ** 2, p["m2_diameter"]))
