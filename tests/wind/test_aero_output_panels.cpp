@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "src/common/error.hpp"
 #include "src/model/builder.hpp"
@@ -18,6 +22,7 @@
 #include "src/model/superelement_force.hpp"
 #include "src/pointing/optics.hpp"
 #include "support/dish_model.hpp"
+#include "support/test_util.hpp"
 #include "wind/aero.hpp"
 #include "wind/frozen_aero.hpp"
 
@@ -151,6 +156,86 @@ TEST(OutputPointPanels, UniformSteadyWindOnTheUndeformedDishReproducesTheWholeDi
     // One station per output point.
     EXPECT_EQ(FrozenAeroLoads(*all.sys, sa).stations().size(), std::size_t(32));
     EXPECT_EQ(FrozenAeroLoads(*part.sys, sp).stations().size(), std::size_t(20));
+}
+
+/// The lines of a text.
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+TEST(OutputPointPanels, TheGeneratorsSurfaceDishLoadOfTheReferenceModelSumsToItsOnePointLoad) {
+    // scripts/gen_atlast50.py with the setting dish_load = surface writes the
+    // reference model's dish element on the BUS superelement's M1 surface
+    // points and changes nothing else; at rest in a uniform steady wind the
+    // points (all 168, and every other rib) carry the one-point load of the
+    // committed model exactly, force and moment about the M1 vertex.
+    const std::string committedPath = testing::sourcePath("models/atlast50/atlast50.urdf");
+    const std::vector<std::string> committed = lines(testing::readText(committedPath));
+    ASSERT_FALSE(committed.empty());
+    const model::ModelSpec oneSpec = model::loadModelSpec(committedPath);
+    const std::unique_ptr<model::BuiltSystem> one = model::buildSystem(oneSpec);
+    const double el = 20 * M_PI / 180;
+    auto pose = [&](const model::BuiltSystem& sys) {
+        SimTK::State s = sys.defaultState();   // modal coordinates zero: the undeformed BUS
+        sys.matter.getMobilizedBody(sys.linkBodies.at("el_structure")).setOneQ(s, 0, el);
+        sys.system.realize(s, SimTK::Stage::Velocity);
+        return s;
+    };
+    const SimTK::State s1 = pose(*one);
+    const SimTK::Rotation R_GA = one->linkBody("bus").getBodyRotation(s1);
+    const Vec3 x = R_GA.col(0).asVec3(), y = R_GA.col(1).asVec3(), z = R_GA.col(2).asVec3();
+    const double U = 10, area = oneSpec.aero.front().area, scaleF = 0.5 * kRho * U * U * area, scaleM = scaleF * 50;
+    for (const auto& [pattern, points] : {std::pair<std::string, std::size_t>{"m1_*", 168}, {"m1_*[02468]_*", 84}}) {
+        testing::TempDir dir;
+        nlohmann::json cal =
+            nlohmann::json::parse(testing::readText(testing::sourcePath("models/atlast50/calibration.json")));
+        cal["settings"]["dish_load"] = "surface";
+        cal["settings"]["dish_load_outputs"] = pattern;
+        std::filesystem::create_directories(dir / "atlast50");
+        std::ofstream(dir / "atlast50" / "calibration.json") << cal.dump(2);
+        const std::string cmd = "/usr/bin/python3 " + testing::sourcePath("scripts/gen_atlast50.py") + " --out " +
+                                (dir / "atlast50").string() + " > /dev/null";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        const std::string path = (dir / "atlast50" / "atlast50.urdf").string();
+        const std::vector<std::string> generated = lines(testing::readText(path));
+        ASSERT_EQ(generated.size(), committed.size());
+        int differing = 0;
+        for (std::size_t i = 0; i < committed.size(); ++i)
+            if (generated[i] != committed[i]) {
+                ++differing;
+                EXPECT_NE(committed[i].find("<bs:aero link=\"bus\" model=\"dish\""), std::string::npos) << committed[i];
+                EXPECT_NE(generated[i].find(" superelement=\"bus\" outputs=\"" + pattern + "\""), std::string::npos)
+                    << generated[i];
+            }
+        EXPECT_EQ(differing, 1);
+
+        const model::ModelSpec spec = model::loadModelSpec(path);
+        const std::unique_ptr<model::BuiltSystem> sys = model::buildSystem(spec);
+        EXPECT_EQ(resolveOutputPointPanels(*sys, spec.aero.front()).outputs.size(), points);
+        const SimTK::State s = pose(*sys);
+        for (double thetaDeg : {0.0, 20.0, 75.0, 130.0, 180.0})
+            for (double aroundDeg : {0.0, 90.0, 215.0}) {
+                const double th = thetaDeg * M_PI / 180, ph = aroundDeg * M_PI / 180;
+                const UniformWind wind(U * (-std::cos(th) * x + std::sin(th) * (std::cos(ph) * y + std::sin(ph) * z)));
+                AeroInput in;
+                in.wind = &wind;
+                in.settings.airDensity = kRho;
+                AeroForce f1(*one, [&](const SimTK::State&) { return &in; });
+                AeroForce fs(*sys, [&](const SimTK::State&) { return &in; });
+                ASSERT_EQ(f1.loadGroups(), fs.loadGroups());
+                ASSERT_EQ(f1.loadGroups().front(), "bus");
+                std::vector<Vec3> F1(f1.loadGroups().size()), M1(F1.size()), Fs(F1.size()), Ms(F1.size());
+                f1.calcGroupLoads(s1, F1.data(), M1.data());
+                fs.calcGroupLoads(s, Fs.data(), Ms.data());
+                EXPECT_GT(F1[0].norm(), 0.01 * scaleF);
+                EXPECT_NEAR((Fs[0] - F1[0]).norm(), 0, kExactSum * scaleF) << pattern << " " << thetaDeg << " " << aroundDeg;
+                EXPECT_NEAR((Ms[0] - M1[0]).norm(), 0, kExactSum * scaleM)
+                    << pattern << " " << thetaDeg << " " << aroundDeg << ": " << Ms[0] << " vs " << M1[0];
+            }
+    }
 }
 
 TEST(OutputPointPanels, AreasAreTheApertureSharesOfTheMirrorFit) {
