@@ -166,16 +166,32 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
+/// Runs scripts/gen_atlast50.py into dir/atlast50 with the reference
+/// model's calibration and `settings` added to its settings; returns the
+/// path of the URDF it wrote.
+std::string generateReferenceModel(const testing::TempDir& dir, const nlohmann::json& settings) {
+    nlohmann::json cal = nlohmann::json::parse(testing::readText(testing::sourcePath("models/atlast50/calibration.json")));
+    for (const auto& [key, value] : settings.items()) cal["settings"][key] = value;
+    std::filesystem::create_directories(dir / "atlast50");
+    std::ofstream(dir / "atlast50" / "calibration.json") << cal.dump(2);
+    const std::string cmd = "/usr/bin/python3 " + testing::sourcePath("scripts/gen_atlast50.py") + " --out " +
+                            (dir / "atlast50").string() + " > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return (dir / "atlast50" / "atlast50.urdf").string();
+}
+
 TEST(OutputPointPanels, TheGeneratorsSurfaceDishLoadOfTheReferenceModelSumsToItsOnePointLoad) {
     // scripts/gen_atlast50.py with the setting dish_load = surface writes the
     // reference model's dish element on the BUS superelement's M1 surface
     // points and changes nothing else; at rest in a uniform steady wind the
     // points (all 168, and every other rib) carry the one-point load of the
-    // committed model exactly, force and moment about the M1 vertex.
-    const std::string committedPath = testing::sourcePath("models/atlast50/atlast50.urdf");
-    const std::vector<std::string> committed = lines(testing::readText(committedPath));
-    ASSERT_FALSE(committed.empty());
-    const model::ModelSpec oneSpec = model::loadModelSpec(committedPath);
+    // default (dish_load = point) exactly, force and moment about the M1 vertex.
+    const testing::TempDir pointDir;
+    const std::string pointPath = generateReferenceModel(pointDir, nlohmann::json::object());
+    const std::vector<std::string> pointLines = lines(testing::readText(pointPath));
+    ASSERT_FALSE(pointLines.empty());
+    const model::ModelSpec oneSpec = model::loadModelSpec(pointPath);
+    ASSERT_TRUE(oneSpec.aero.front().superelement.empty());
     const std::unique_ptr<model::BuiltSystem> one = model::buildSystem(oneSpec);
     const double el = 20 * M_PI / 180;
     auto pose = [&](const model::BuiltSystem& sys) {
@@ -189,24 +205,16 @@ TEST(OutputPointPanels, TheGeneratorsSurfaceDishLoadOfTheReferenceModelSumsToIts
     const Vec3 x = R_GA.col(0).asVec3(), y = R_GA.col(1).asVec3(), z = R_GA.col(2).asVec3();
     const double U = 10, area = oneSpec.aero.front().area, scaleF = 0.5 * kRho * U * U * area, scaleM = scaleF * 50;
     for (const auto& [pattern, points] : {std::pair<std::string, std::size_t>{"m1_*", 168}, {"m1_*[02468]_*", 84}}) {
-        testing::TempDir dir;
-        nlohmann::json cal =
-            nlohmann::json::parse(testing::readText(testing::sourcePath("models/atlast50/calibration.json")));
-        cal["settings"]["dish_load"] = "surface";
-        cal["settings"]["dish_load_outputs"] = pattern;
-        std::filesystem::create_directories(dir / "atlast50");
-        std::ofstream(dir / "atlast50" / "calibration.json") << cal.dump(2);
-        const std::string cmd = "/usr/bin/python3 " + testing::sourcePath("scripts/gen_atlast50.py") + " --out " +
-                                (dir / "atlast50").string() + " > /dev/null";
-        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-        const std::string path = (dir / "atlast50" / "atlast50.urdf").string();
+        const testing::TempDir dir;
+        const std::string path =
+            generateReferenceModel(dir, nlohmann::json{{"dish_load", "surface"}, {"dish_load_outputs", pattern}});
         const std::vector<std::string> generated = lines(testing::readText(path));
-        ASSERT_EQ(generated.size(), committed.size());
+        ASSERT_EQ(generated.size(), pointLines.size());
         int differing = 0;
-        for (std::size_t i = 0; i < committed.size(); ++i)
-            if (generated[i] != committed[i]) {
+        for (std::size_t i = 0; i < pointLines.size(); ++i)
+            if (generated[i] != pointLines[i]) {
                 ++differing;
-                EXPECT_NE(committed[i].find("<bs:aero link=\"bus\" model=\"dish\""), std::string::npos) << committed[i];
+                EXPECT_NE(pointLines[i].find("<bs:aero link=\"bus\" model=\"dish\""), std::string::npos) << pointLines[i];
                 EXPECT_NE(generated[i].find(" superelement=\"bus\" outputs=\"" + pattern + "\""), std::string::npos)
                     << generated[i];
             }
