@@ -342,6 +342,10 @@ void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& p
             const SimTK::Transform& X_GB = mb.getBodyTransform(s);
             const SimTK::Rotation& R_BF = se.X_LF.R();
             const SimTK::Rotation R_GF = X_GB.R() * R_BF;
+            // The body's velocity once per element (findStationVelocityInGround's
+            // v + w x (R_GB p), without its cache look-ups per point).
+            const Vec3& w_GB = mb.getBodyAngularVelocity(s);
+            const Vec3& v_GB = mb.getBodyOriginVelocity(s);
             for (std::size_t i = 0; i < e.panels.size(); ++i) {
                 const int k = e.outputs[i];
                 Vec3 u_F(0), ud_F(0);
@@ -353,8 +357,8 @@ void AeroForce::visitLoads(const SimTK::State& s, const AeroInput& in, Point&& p
                 const Vec3 p_B = e.p_BP[i] + R_BF * u_F;
                 const Vec3 p_G = X_GB * p_B;
                 Vec3 v = wind.velocity(p_G, t);
-                if (settings.relativeVelocity) v -= mb.findStationVelocityInGround(s, p_B) + R_GF * ud_F;
-                output(e.group, se, k, p_G, calcDishPanelForce(a, e.panels[i], X_GA.R(), v, rho));
+                if (settings.relativeVelocity) v -= (v_GB + w_GB % (X_GB.R() * p_B)) + R_GF * ud_F;
+                output(e.group, se, k, e.p_BP[i], X_GB.R(), p_G, calcDishPanelForce(a, e.panels[i], X_GA.R(), v, rho));
             }
             endOutputs(se);
             continue;
@@ -392,9 +396,11 @@ void AeroForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVe
         [&](int, const SimTK::MobilizedBody& mb, const Vec3& m) { mb.applyBodyTorque(s, m, F); },
         // As model::applyOutputPointForce, with the generalized forces of all
         // the element's points summed before they are applied (once per mode).
-        [&](int, const model::SuperelementInfo& se, int k, const Vec3&, const Vec3& f) {
-            sys_.matter.getMobilizedBody(se.reference)
-                .applyForceToBodyPoint(s, se.X_LF * se.realisation.outputPositions_F[static_cast<std::size_t>(k)], f, F);
+        // The rigid part as applyForceToBodyPoint on the reference body (the
+        // element's body) at the undeformed point, with its rotation R_GB.
+        [&](int, const model::SuperelementInfo& se, int k, const Vec3& p_B, const SimTK::Rotation& R_GB, const Vec3&,
+            const Vec3& f) {
+            F[se.reference] += SimTK::SpatialVec((R_GB * p_B) % f, f);
             model::addOutputPointModalForces(sys_.matter, se, s, k, f, Qz);
         },
         [&](const model::SuperelementInfo& se) {
@@ -407,20 +413,28 @@ void AeroForce::calcGroupLoads(const SimTK::State& s, Vec3* force, Vec3* moment)
     for (std::size_t g = 0; g < groups_.size(); ++g) force[g] = moment[g] = Vec3(0);
     const AeroInput* in = source_(s);
     if (!in || !in->wind) return;
+    // The group's reference point, looked up once per run of loads of one group.
+    int lastGroup = -1;
+    Vec3 p_GR(0);
+    auto findReference = [&](int g) -> const Vec3& {
+        if (g != lastGroup) {
+            const Group& gr = groups_[static_cast<std::size_t>(g)];
+            p_GR = sys_.matter.getMobilizedBody(gr.body).findStationLocationInGround(s, gr.p_BR);
+            lastGroup = g;
+        }
+        return p_GR;
+    };
     visitLoads(
         s, *in,
         [&](int g, const SimTK::MobilizedBody&, const Vec3&, const Vec3& p_G, const Vec3& f) {
-            const Group& gr = groups_[static_cast<std::size_t>(g)];
-            const Vec3 p_GR = sys_.matter.getMobilizedBody(gr.body).findStationLocationInGround(s, gr.p_BR);
             force[g] += f;
-            moment[g] += SimTK::cross(p_G - p_GR, f);
+            moment[g] += SimTK::cross(p_G - findReference(g), f);
         },
         [&](int g, const SimTK::MobilizedBody&, const Vec3& m) { moment[g] += m; },
-        [&](int g, const model::SuperelementInfo&, int, const Vec3& p_G, const Vec3& f) {
-            const Group& gr = groups_[static_cast<std::size_t>(g)];
-            const Vec3 p_GR = sys_.matter.getMobilizedBody(gr.body).findStationLocationInGround(s, gr.p_BR);
+        [&](int g, const model::SuperelementInfo&, int, const Vec3&, const SimTK::Rotation&, const Vec3& p_G,
+            const Vec3& f) {
             force[g] += f;
-            moment[g] += SimTK::cross(p_G - p_GR, f);
+            moment[g] += SimTK::cross(p_G - findReference(g), f);
         },
         [&](const model::SuperelementInfo&) {});
 }

@@ -171,8 +171,9 @@ private:
     void addElements();
     /// Calls point(body, station p_B, p_G, force) for every point force,
     /// torque(body, torque) for every torque and output(superelement, output
-    /// point k, p_G, force) for every force at a superelement's output point
-    /// (p_G deformed), with the element's group; endOutputs(superelement)
+    /// point k, its undeformed station p_B on the reference body, that body's
+    /// rotation R_GB, p_G, force) for every force at a superelement's output
+    /// point (p_G deformed), with the element's group; endOutputs(superelement)
     /// after the last point of each element on output points.
     template <class Point, class Torque, class Output, class EndOutputs>
     void visitLoads(const SimTK::State& s, const AeroInput& in, Point&& point, Torque&& torque, Output&& output,
