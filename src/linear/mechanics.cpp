@@ -91,6 +91,26 @@ SimTK::State perturbPositions(const BuiltSystem& sys, const SimTK::State& s, con
     return t;
 }
 
+Perturbation::Perturbation(const BuiltSystem& sys, const SimTK::State& s)
+    : sys_(sys), base_(s), work_(s), pu_(s.getNU(), 0.0) {}
+
+const SimTK::State& Perturbation::positions(const Eigen::VectorXd& p) {
+    for (int i = 0; i < pu_.size(); ++i) pu_[i] = p(i);
+    sys_.matter.multiplyByN(base_, false, pu_, dq_);
+    work_.updU() = base_.getU();
+    work_.updQ() = base_.getQ();
+    work_.updQ() += dq_;
+    return work_;
+}
+
+const SimTK::State& Perturbation::velocities(const Eigen::VectorXd& du) {
+    work_.updQ() = base_.getQ();
+    SimTK::Vector& u = work_.updU();
+    u = base_.getU();
+    for (int i = 0; i < u.size(); ++i) u[i] += du(i);
+    return work_;
+}
+
 Eigen::VectorXd generalizedForce(const BuiltSystem& sys, const SimTK::State& s0, const SimTK::Vector& extra) {
     SimTK::State& s = const_cast<SimTK::State&>(s0);  // realize only fills caches
     sys.system.realize(s, SimTK::Stage::Dynamics);
@@ -124,16 +144,14 @@ MechanicalModel linearizeMechanics(const BuiltSystem& sys, const SimTK::State& s
     m.K.resize(n, n);
     m.D.resize(n, n);
     const SimTK::Vector none;
+    Perturbation perturb(sys, s);
     for (int j = 0; j < n; ++j) {
         Eigen::VectorXd dp = Eigen::VectorXd::Zero(n);
         dp(j) = kFdStep;
-        SimTK::State sp = perturbPositions(sys, s, dp);
-        SimTK::State sm = perturbPositions(sys, s, -dp);
-        m.K.col(j) = -(generalizedForce(sys, sp, none) - generalizedForce(sys, sm, none)) / (2 * kFdStep);
-        SimTK::State up = s, um = s;
-        up.updU()[j] += kFdStep;
-        um.updU()[j] -= kFdStep;
-        m.D.col(j) = -(generalizedForce(sys, up, none) - generalizedForce(sys, um, none)) / (2 * kFdStep);
+        const Eigen::VectorXd fp = generalizedForce(sys, perturb.positions(dp), none);
+        m.K.col(j) = -(fp - generalizedForce(sys, perturb.positions(-dp), none)) / (2 * kFdStep);
+        const Eigen::VectorXd up = generalizedForce(sys, perturb.velocities(dp), none);
+        m.D.col(j) = -(up - generalizedForce(sys, perturb.velocities(-dp), none)) / (2 * kFdStep);
     }
     m.dofNames = dofNames(sys, s);
     return m;
@@ -174,10 +192,12 @@ Equilibrium findEquilibrium(const BuiltSystem& sys, const AxisPose& pose, const 
     for (int it = 0; it < opt.maxIterations; ++it) {
         Eigen::VectorXd r0 = residual(s);
         Eigen::MatrixXd J(n, n);
+        Perturbation perturb(sys, s);
         for (int j = 0; j < n; ++j) {
             Eigen::VectorXd dp = Eigen::VectorXd::Zero(n);
             dp(j) = kFdStep;
-            J.col(j) = (residual(perturbPositions(sys, s, dp)) - residual(perturbPositions(sys, s, -dp))) / (2 * kFdStep);
+            const Eigen::VectorXd rp = residual(perturb.positions(dp));
+            J.col(j) = (rp - residual(perturb.positions(-dp))) / (2 * kFdStep);
         }
         // Minimum-norm step: a mechanism (unrestrained dofs, e.g. a robot arm
         // without gravity) is in equilibrium if no force acts along its free

@@ -65,6 +65,25 @@ MechanicalModel linearizeMechanics(const model::BuiltSystem& sys, const SimTK::S
 /// Apply a perturbation p (length nu) to the positions of a copy of s.
 SimTK::State perturbPositions(const model::BuiltSystem& sys, const SimTK::State& s, const Eigen::VectorXd& p);
 
+/// Many perturbations of one state on one reused copy of it: copying a
+/// State costs more than evaluating its forces, so finite differences over
+/// every mobility use this instead of perturbPositions. `s` must outlive it
+/// and be realized to Position (N(q) is taken there).
+class Perturbation {
+public:
+    Perturbation(const model::BuiltSystem& sys, const SimTK::State& s);
+    /// The state with q = q(s) + N(q(s)) p and u = u(s); valid until the next call.
+    const SimTK::State& positions(const Eigen::VectorXd& p);
+    /// The state with q = q(s) and u = u(s) + du; valid until the next call.
+    const SimTK::State& velocities(const Eigen::VectorXd& du);
+
+private:
+    const model::BuiltSystem& sys_;
+    const SimTK::State& base_;
+    SimTK::State work_;
+    SimTK::Vector pu_, dq_;
+};
+
 /// Index (into u) of the rotor mobility (rotor side: u = N * motor rate) and
 /// of the axis (load-side) mobility of a drive.
 int motorDof(const model::BuiltSystem& sys, const SimTK::State& s, const model::DriveInfo& d);

@@ -57,13 +57,23 @@ double RunSetup::torqueNoiseAt(int k, long j) const {
 double RunState::applied(int k, double t) const {
     const double lag = setup->lag[k];
     if (lag <= 0) return input[k];
-    return input[k] + (torqueAtSwitch[k] - input[k]) * std::exp(-(t - switchTime[k]) / lag);
+    const double tp = pendingTime[k];
+    if (t < tp) return input[k] + (torqueAtSwitch[k] - input[k]) * std::exp(-(t - switchTime[k]) / lag);
+    const double atSwitch = input[k] + (torqueAtSwitch[k] - input[k]) * std::exp(-(tp - switchTime[k]) / lag);
+    return pendingInput[k] + (atSwitch - pendingInput[k]) * std::exp(-(t - tp) / lag);
 }
 
 void RunState::setInput(int k, double t, double value) {
     torqueAtSwitch[k] = applied(k, t);
     switchTime[k] = t;
     input[k] = value;
+}
+
+void RunState::commitPending(int k) {
+    if (pendingTime[k] == kNoSwitch) return;
+    const double tp = pendingTime[k];
+    pendingTime[k] = kNoSwitch;
+    setInput(k, tp, pendingInput[k]);
 }
 
 double RunState::command(int k, long j) const {
@@ -163,7 +173,7 @@ SimTK::Real ServoEventHandler::getNextEventTime(const SimTK::State& s, bool) con
     const double T = su.samplePeriod;
     double next = rs.sample * T;
     for (int k = 0; k < 2; ++k) {
-        if (su.delayFraction[k] <= 0) continue;
+        if (!su.switchEndsStep(k)) continue;
         const long j = rs.switched[k] + 1;
         if (j < rs.sample) next = std::min(next, j * T + su.delayFraction[k] * T);
     }
@@ -177,9 +187,12 @@ void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTe
     const double t = s.getTime();
     const double T = su.samplePeriod;
     const double eps = 1e-9 * T;
-    // Delayed commands whose fraction of a sample has elapsed.
+    // Delayed commands whose fraction of a sample has elapsed: a scheduled
+    // switch (lagged axis) becomes the current input; an unlagged one is
+    // applied now (the integrator stopped here for it).
     for (int k = 0; k < 2; ++k) {
-        const double f = su.delayFraction[k];
+        if (rs.pendingTime[k] <= t + eps) rs.commitPending(k);
+        const double f = su.switchEndsStep(k) ? su.delayFraction[k] : 0;
         while (f > 0 && rs.switched[k] + 1 < rs.sample && (rs.switched[k] + 1) * T + f * T <= t + eps) {
             const long j = ++rs.switched[k];
             rs.setInput(k, t, rs.command(k, j - su.delaySamples[k]));
@@ -205,6 +218,12 @@ void ServoEventHandler::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTe
             if (su.delayFraction[k] == 0) {
                 rs.switched[k] = kSample;
                 rs.setInput(k, t, rs.command(k, kSample - su.delaySamples[k]));
+            } else if (!su.switchEndsStep(k)) {
+                // Takes effect at t_k + f T, inside this sample, continuously.
+                rs.commitPending(k);
+                rs.switched[k] = kSample;
+                rs.pendingTime[k] = (kSample + su.delayFraction[k]) * T;
+                rs.pendingInput[k] = rs.command(k, kSample - su.delaySamples[k]);
             }
         }
         if (su.observer && !su.observer(s, kSample, cmd, tau)) shouldTerminate = true;

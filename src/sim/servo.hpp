@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -93,6 +94,13 @@ struct RunSetup {
     /// lti::discretizeZoh).
     void setDelays(const std::array<double, 2>& delaysS);
 
+    /// Whether axis k's delayed command must end an integrator step where it
+    /// takes effect (t_k + f T): only when the torque jumps there (f > 0 and
+    /// no lag). With a lag the torque is continuous at the switch and the
+    /// switch is scheduled inside the sample (RunState::pendingTime), so the
+    /// integrator steps across it.
+    bool switchEndsStep(int k) const { return delayFraction[k] > 0 && !(lag[k] > 0); }
+
     /// The inputs of controller k at sample time t from the commands at t
     /// (position) and at t - latency (rate, acceleration, and the elevation
     /// the azimuth inertia follows), not before the start of the commands.
@@ -110,11 +118,20 @@ struct RunState {
     // Drive stage per axis: current (delayed) input, applied torque when the
     // input last changed, and when.
     std::array<double, 2> input{{0, 0}}, torqueAtSwitch{{0, 0}}, switchTime{{0, 0}};
+    // A switch scheduled inside the current sample (lagged axes with f > 0):
+    // from pendingTime on, the input is pendingInput. Committed at the next
+    // sample event; infinity: none.
+    static constexpr double kNoSwitch = std::numeric_limits<double>::infinity();
+    std::array<double, 2> pendingTime{{kNoSwitch, kNoSwitch}}, pendingInput{{0, 0}};
     std::array<bool, 2> saturated{{false, false}};
     bool running = false;                         // started: friction and ripple act (not while finding the equilibrium)
 
-    /// Applied drive torque of axis k at time t (exact lag response).
+    /// Applied drive torque of axis k at time t (exact lag response,
+    /// through a scheduled switch if t is past it).
     double applied(int k, double t) const;
+    /// Make a scheduled switch of axis k the current input (its time is not
+    /// after now); the applied torque does not change.
+    void commitPending(int k);
     /// Change the input of axis k at time t, keeping the torque continuous.
     void setInput(int k, double t, double value);
     /// Torque command of sample j of axis k from the delay line.

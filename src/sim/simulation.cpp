@@ -49,6 +49,11 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const IntegratorSettings& in, 
 /// "" or which body has a non-finite position or velocity. Allocates only
 /// when it finds one.
 std::string describeNonFinite(const model::BuiltSystem& sys, const SimTK::State& s) {
+    // Once per sample: the whole q and u first (cheap); the body only if one is not finite.
+    bool finite = true;
+    for (const SimTK::Vector* v : {&s.getQ(), &s.getU()})
+        for (int i = 0; i < v->size() && finite; ++i) finite = std::isfinite((*v)[i]);
+    if (finite) return "";
     for (const auto& b : sys.bodies) {
         const SimTK::MobilizedBody& mb = sys.matter.getMobilizedBody(b.mobod);
         for (int i = 0; i < mb.getNumQ(s); ++i)
@@ -56,7 +61,7 @@ std::string describeNonFinite(const model::BuiltSystem& sys, const SimTK::State&
         for (int i = 0; i < mb.getNumU(s); ++i)
             if (!std::isfinite(mb.getOneU(s, i))) return "body '" + b.name + "' has a non-finite velocity";
     }
-    return "";
+    return "a generalized coordinate of no named body is not finite";
 }
 
 /// The body moving fastest relative to its rigid counterpart (for messages).

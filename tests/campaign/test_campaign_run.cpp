@@ -52,6 +52,10 @@ std::string smallSweep(const std::string& name, double durationS) {
       << "  duration_s: " << durationS << "\n"
       << "  settling_s: 0.5\n"
       << "  output: {frames_hz: 0}\n"
+      // Half the sample period: the default (one step per sample) is 0.1 %
+      // off for this M2 step, and its adaptive steps differ between the
+      // torques, which would show as a 0.1 % non-linearity.
+      << "  integrator: {max_step_s: 0.0025}\n"
       << "  excitation:\n"
       << "    - {type: torque_step, link: m2_unit, axis: [0, 0, 1], torque_nm: 2e5, time_s: 0.6}\n"
       << "axes:\n"

@@ -87,9 +87,15 @@ TEST(FeedforwardRuns, AzimuthInertiaFollowsTheElevation) {
 
 // The small daisy of test_scan_runs.cpp on the mini model, feedforward on, and its
 // control contributions measured with the code before the feedforward
-// options existed (commit c018de3, `boresight run`, summary.json).
+// options existed (commit c018de3, `boresight run`, summary.json). Since
+// 2026-12-18 the integrator steps across the drives' delayed switch instead
+// of stopping there (docs/control.md, "In the time domain"), which moves
+// these by 3e-6 relative, the integration error of the longer step: the
+// keys at their defaults must give exactly what the file without them gives,
+// and both these numbers within kIntegrationTolRel.
 constexpr double kTodayXelArcsec = 0.01743658781288342;
 constexpr double kTodayElArcsec = 0.06766364754045191;
+constexpr double kIntegrationTolRel = 2e-5;
 const std::string kMiniScan = std::string(R"(name: mini-scan
 model: MODEL
 type: scan
@@ -113,8 +119,18 @@ TEST(FeedforwardRuns, ZeroErrorAndLatencyKeepTodaysScanNumbers) {
     ASSERT_TRUE(r.result.ok()) << r.result.error;
     const double xel = units::radToArcsec(r.result.control.xel.dynamic);
     const double el = units::radToArcsec(r.result.control.el.dynamic);
-    EXPECT_NEAR(xel, kTodayXelArcsec, kSameNumbersTolRel * kTodayXelArcsec) << xel;
-    EXPECT_NEAR(el, kTodayElArcsec, kSameNumbersTolRel * kTodayElArcsec) << el;
+    // The same case with the control file as it is (no feedforward keys).
+    testing::TempDir plain;
+    plain.write("control.yaml", testing::readText(testing::sourcePath("models/mini/control.yaml")));
+    plain.write("mini.urdf", testing::readText(testing::sourcePath("models/mini/mini.urdf")));
+    CaseRun p = runCase(loadCase(plain.write("scan.yaml", text).string()));
+    ASSERT_TRUE(p.result.ok()) << p.result.error;
+    const double xelPlain = units::radToArcsec(p.result.control.xel.dynamic);
+    const double elPlain = units::radToArcsec(p.result.control.el.dynamic);
+    EXPECT_NEAR(xel, xelPlain, kSameNumbersTolRel * xelPlain) << xel;
+    EXPECT_NEAR(el, elPlain, kSameNumbersTolRel * elPlain) << el;
+    EXPECT_NEAR(xel, kTodayXelArcsec, kIntegrationTolRel * kTodayXelArcsec) << xel;
+    EXPECT_NEAR(el, kTodayElArcsec, kIntegrationTolRel * kTodayElArcsec) << el;
 }
 
 }  // namespace

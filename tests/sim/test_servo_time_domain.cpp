@@ -161,5 +161,63 @@ TEST(ServoTimeDomain, TorqueStepOnTheElevationStructureSettlesLikeTheLinearModel
     EXPECT_LT(std::abs(enc.back() - c.elevation), 0.2 * peak);
 }
 
+// The drive stage's delayed command takes effect at t_k + f T inside the
+// sample. With a lag the torque is continuous there, so the switch is
+// scheduled inside the sample and the integrator steps across it (one step
+// per sample); without a lag the torque jumps and the integrator stops there
+// (two stops per sample). Either way the applied torque at every sample is the
+// exact delay-and-lag response to the recorded commands, computed here by
+// the discrete recursion over the two pieces of each sample.
+TEST(ServoTimeDomain, DelayedCommandTakesEffectInsideTheSampleExactly) {
+    const testing::ReferenceModel& ref = testing::referenceModel();
+    for (const bool lagged : {true, false}) {
+        control::ControlConfig control = ref.control;
+        if (!lagged) control.az.lagS = control.el.lagS = 0;
+        const double T = 1.0 / control.sampleRateHz;
+        const double delay = control.el.delayS, lag = control.el.lagS;
+        ASSERT_GT(delay, 0);
+        ASSERT_LT(delay, T) << "the reference delay is a fraction of a sample";
+        const double f = delay / T;
+
+        CaseSpec c = baseCase(45, 1.5);
+        c.integrator.accuracy = 1e-4;  // the default: it is the step count of the default that is asserted
+        Excitation e;
+        e.kind = Excitation::Kind::CommandSine;
+        e.axis = "el";
+        e.amplitude = units::arcsecToRad(5.0);
+        e.frequencyHz = 2.0;
+        c.excitations.push_back(e);
+        RunResult r = simulate(c, ref.spec, control);
+        ASSERT_TRUE(r.ok()) << r.error;
+        const auto& cmd = r.recording.channel("el_torque_cmd");
+        const auto& applied = r.recording.channel("el_torque");
+        const long samples = static_cast<long>(cmd.size()) - 1;
+        ASSERT_GT(samples, 200);
+
+        double a = applied[0], scale = 0, worst = 0;
+        for (long k = 0; k < samples; ++k) {
+            // Over [t_k, t_k + f T) the input is the previous command, then this one.
+            const double before = k == 0 ? applied[0] : cmd[k - 1];
+            if (lag > 0) {
+                const double atSwitch = before + (a - before) * std::exp(-f * T / lag);
+                a = cmd[k] + (atSwitch - cmd[k]) * std::exp(-(1 - f) * T / lag);
+            } else {
+                a = cmd[k];
+            }
+            scale = std::max(scale, std::abs(cmd[k] - cmd[0]));
+            worst = std::max(worst, std::abs(applied[k + 1] - a));
+        }
+        ASSERT_GT(scale, 1e3) << "the command must move the torque (N m)";
+        EXPECT_LT(worst, 1e-9 * std::abs(applied[0]) + 1e-9 * scale) << (lagged ? "lagged" : "unlagged");
+        // The steps the integrator took: about one per sample (the error
+        // control may shorten a few), or at least two (every switch ends one).
+        if (lagged)
+            EXPECT_LT(r.integratorSteps, samples + samples / 5) << "a lagged drive's switch must not end a step ("
+                                                                << r.integratorRejected << " rejected)";
+        else
+            EXPECT_GE(r.integratorSteps, 2 * samples) << "an unlagged drive's switch ends a step";
+    }
+}
+
 }  // namespace
 }  // namespace boresight::sim
