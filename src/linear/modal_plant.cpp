@@ -105,10 +105,12 @@ SecondOrderPlant makeSecondOrderPlant(const model::BuiltSystem& sys, const Equil
             return pointing::pointingError(pointing::traceChiefRay(sys, optics, st).direction, az, el);
         };
         Eigen::RowVectorXd xel(n), elr(n);
+        Perturbation perturb(sys, s);
         for (int j = 0; j < n; ++j) {
             Eigen::VectorXd dp = Eigen::VectorXd::Zero(n);
             dp(j) = kLosFdStep;
-            const pointing::SkyOffset a = pe(perturbPositions(sys, s, dp)), b = pe(perturbPositions(sys, s, -dp));
+            const pointing::SkyOffset a = pe(perturb.positions(dp));
+            const pointing::SkyOffset b = pe(perturb.positions(-dp));
             xel(j) = (a.xel - b.xel) / (2 * kLosFdStep);
             elr(j) = (a.el - b.el) / (2 * kLosFdStep);
         }

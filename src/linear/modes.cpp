@@ -193,10 +193,11 @@ void addPointingGains(const BuiltSystem& sys, ModalResult& r, const AxisPose& po
     if (!sys.spec().optics.present) return;
     const pointing::Optics optics = pointing::resolveOptics(sys);
     SimTK::State s = r.equilibrium.state;
-    sys.system.realize(s, SimTK::Stage::Position);  // a copied State has no cache (perturbPositions needs N)
+    sys.system.realize(s, SimTK::Stage::Position);  // a copied State has no cache (Perturbation needs N)
     constexpr double kProbe = 1e-6;  // m of the largest point displacement: linear, far above round-off
+    Perturbation perturb(sys, s);
     auto pe = [&](const Eigen::VectorXd& p) {
-        SimTK::State t = perturbPositions(sys, s, p);
+        const SimTK::State& t = perturb.positions(p);
         sys.system.realize(t, SimTK::Stage::Position);
         return pointing::pointingError(pointing::traceChiefRay(sys, optics, t).direction, pose.azimuth,
                                        pose.elevation);
