@@ -10,44 +10,10 @@
 
 #include "src/model/builder.hpp"
 #include "src/model/parser.hpp"
+#include "support/count_allocations.hpp"
 #include "support/dish_model.hpp"
 #include "wind/aero.hpp"
 #include "wind/frozen_aero.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define BORESIGHT_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define BORESIGHT_TEST_ASAN 1
-#endif
-#endif
-#ifdef BORESIGHT_TEST_ASAN
-#include <sanitizer/allocator_interface.h>
-#endif
-
-// Count heap allocations while gCountAllocations is set (as
-// tests/linear/test_discrete_modal.cpp): malloc interposed for this test
-// executable (glibc); under AddressSanitizer, which owns malloc, its
-// allocation hook instead.
-namespace {
-bool gCountAllocations = false;
-long gAllocations = 0;
-}  // namespace
-#ifdef BORESIGHT_TEST_ASAN
-namespace {
-void countAllocation(const volatile void*, std::size_t) {
-    if (gCountAllocations) ++gAllocations;
-}
-void ignoreFree(const volatile void*) {}
-const int kAllocationHookInstalled = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
-}  // namespace
-#else
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* malloc(std::size_t n) {
-    if (gCountAllocations) ++gAllocations;
-    return __libc_malloc(n);
-}
-#endif
 
 namespace boresight::wind {
 namespace {
